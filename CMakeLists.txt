@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(swarmbt VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# -Wrestrict: g++ 12 false positives inside std::string (GCC bug 105329).
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
+
+option(SWARMBT_TESTS "Build the unit tests" ON)
+option(SWARMBT_BENCH "Build the Google Benchmark programs" ON)
+
+find_package(tinyxml2 REQUIRED)
+find_package(box2d REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+# One library per top-level folder; the link graph enforces the dependency direction
+# bt <- nodes <- xml <- gp, and bt/nodes <- sim.
+add_subdirectory(bt)
+add_subdirectory(nodes)
+add_subdirectory(xml)
+add_subdirectory(sim)
+add_subdirectory(gp)
+add_subdirectory(viz)
+add_subdirectory(app)
+
+if(SWARMBT_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(SWARMBT_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

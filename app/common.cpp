@@ -1,0 +1,49 @@
+#include "app/common.h"
+
+#include <iostream>
+
+#include "bt/file_io.h"
+
+namespace swarmbt::app {
+
+void printDiagnostics(const bt::Diagnostics& diagnostics) {
+  for (const auto& d : diagnostics) std::cerr << d.format() << "\n";
+}
+
+std::optional<xml::BehaviourLibrary> loadLibrary(const std::vector<std::string>& extraFiles) {
+  xml::BehaviourLibrary library = xml::BehaviourLibrary::shipped();
+  bt::Diagnostics problems;
+  for (const auto& f : extraFiles) library.loadFile(f, problems);
+  if (!problems.empty()) {
+    printDiagnostics(problems);
+    return std::nullopt;
+  }
+  return library;
+}
+
+std::optional<xml::TreeDocument> loadTree(const std::string& path, const xml::BehaviourLibrary& library) {
+  bt::Diagnostics problems;
+  auto doc = xml::readTreeFile(path, library, problems);
+  printDiagnostics(problems);
+  return doc;
+}
+
+bool writeOutput(const std::string& path, const std::string& text, const std::string& command) {
+  if (path == "-" || path.empty()) {
+    std::cout << text;
+    return static_cast<bool>(std::cout.flush());
+  }
+  std::string why;
+  if (!bt::writeFileAtomic(path, text, &why)) {
+    std::cerr << "swarmbt " << command << ": cannot write " << path << ": " << why << "\n";
+    return false;
+  }
+  return true;
+}
+
+void addLibraryOption(CLI::App& app, std::vector<std::string>& files) {
+  app.add_option("--library", files, "Extra behaviour library file(s), loaded after the shipped one")
+      ->check(CLI::ExistingFile);
+}
+
+}  // namespace swarmbt::app

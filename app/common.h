@@ -1,0 +1,30 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bt/diagnostic.h"
+#include "xml/behaviour_library.h"
+#include "xml/tree_document.h"
+
+namespace swarmbt::app {
+
+/// Prints diagnostics on stderr, one per line.
+void printDiagnostics(const bt::Diagnostics& diagnostics);
+
+/// The shipped behaviour library plus the user's --library files; nullopt (after printing
+/// the problems) if one of them is bad.
+std::optional<xml::BehaviourLibrary> loadLibrary(const std::vector<std::string>& extraFiles);
+
+/// Reads a tree file; nullopt after printing its problems.
+std::optional<xml::TreeDocument> loadTree(const std::string& path, const xml::BehaviourLibrary& library);
+
+/// Writes text to a file atomically, or to stdout when path is "-"; false after printing why.
+bool writeOutput(const std::string& path, const std::string& text, const std::string& command);
+
+/// Adds the common --library option.
+void addLibraryOption(CLI::App& app, std::vector<std::string>& files);
+
+}  // namespace swarmbt::app

@@ -1,0 +1,13 @@
+# Google Benchmark programs, one per bench/*.cpp: bench_<name>.
+file(GLOB SWARMBT_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(source ${SWARMBT_BENCHES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(bench_${name} ${source})
+  target_link_libraries(bench_${name} PRIVATE benchmark::benchmark benchmark::benchmark_main Threads::Threads)
+  foreach(lib swarmbt_bt swarmbt_nodes swarmbt_xml swarmbt_sim swarmbt_gp swarmbt_viz)
+    if(TARGET ${lib})
+      target_link_libraries(bench_${name} PRIVATE ${lib})
+    endif()
+  endforeach()
+  target_compile_definitions(bench_${name} PRIVATE SWARMBT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

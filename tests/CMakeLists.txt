@@ -1,0 +1,24 @@
+# One GoogleTest program per module: tests/<module>/*.cpp -> swarmbt_test_<module>.
+# Tests find fixtures through SWARMBT_SOURCE_DIR (tests/data/, examples/) and the built
+# command-line program through SWARMBT_EXE.
+include(GoogleTest)
+set(SWARMBT_TEST_MODULES bt nodes xml groot sim gp viz app)
+foreach(module ${SWARMBT_TEST_MODULES})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(NOT sources)
+    continue()
+  endif()
+  set(target swarmbt_test_${module})
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock Threads::Threads)
+  foreach(lib swarmbt_bt swarmbt_nodes swarmbt_xml swarmbt_sim swarmbt_gp swarmbt_viz)
+    if(TARGET ${lib})
+      target_link_libraries(${target} PRIVATE ${lib})
+    endif()
+  endforeach()
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${target} PRIVATE SWARMBT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               SWARMBT_EXE="$<TARGET_FILE:swarmbt>")
+  add_dependencies(${target} swarmbt)
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()

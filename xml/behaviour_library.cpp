@@ -1,0 +1,141 @@
+#include "xml/behaviour_library.h"
+
+#include <cstring>
+
+#include "bt/file_io.h"
+#include "nodes/shipped_behaviours.h"
+#include "xml/builder.h"
+#include "xml/element_path.h"
+#include "xml/xml_errors.h"
+
+namespace swarmbt::xml {
+
+BehaviourLibrary::BehaviourLibrary() = default;
+BehaviourLibrary::BehaviourLibrary(BehaviourLibrary&&) noexcept = default;
+BehaviourLibrary& BehaviourLibrary::operator=(BehaviourLibrary&&) noexcept = default;
+BehaviourLibrary::~BehaviourLibrary() = default;
+
+BehaviourLibrary BehaviourLibrary::shipped() {
+  BehaviourLibrary library;
+  bt::Diagnostics ignored;  // the shipped file is checked by a unit test
+  library.load(nodes::shippedBehavioursXml(), std::string(nodes::kShippedBehavioursName), ignored);
+  return library;
+}
+
+const Behaviour* BehaviourLibrary::find(std::string_view name) const {
+  for (const Behaviour& b : behaviours_)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+bool BehaviourLibrary::loadFile(const std::string& path, bt::Diagnostics& out) {
+  std::string why;
+  const auto text = bt::readTextFile(path, &why);
+  if (!text) {
+    out.push_back({path, 0, "", "cannot read the behaviour library: " + why});
+    return false;
+  }
+  return load(*text, path, out);
+}
+
+bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::Diagnostics& out) {
+  auto doc = std::make_unique<tinyxml2::XMLDocument>(true, tinyxml2::COLLAPSE_WHITESPACE);
+  if (doc->Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+    out.push_back({file, doc->ErrorLineNum(), "", describeXmlError(*doc)});
+    return false;
+  }
+  const std::size_t before = out.size();
+  auto report = [&](const tinyxml2::XMLElement& e, std::string message) {
+    out.push_back({file, e.GetLineNum(), elementPath(e), std::move(message)});
+  };
+  const tinyxml2::XMLElement* root = doc->RootElement();
+  if (std::strcmp(root->Name(), "root") != 0) {
+    report(*root, "a behaviour library is a <root> of <BehaviorTree ID=...> elements");
+    return false;
+  }
+  std::vector<Behaviour> added;
+  for (const tinyxml2::XMLElement* t = root->FirstChildElement(); t; t = t->NextSiblingElement()) {
+    if (std::strcmp(t->Name(), "BehaviorTree") != 0) {
+      report(*t, std::string("unexpected element <") + t->Name() + "> in a behaviour library");
+      continue;
+    }
+    Behaviour b;
+    b.file = file;
+    b.line = t->GetLineNum();
+    const char* id = t->Attribute("ID");
+    if (!id || !*id) {
+      report(*t, "a behaviour needs an ID");
+      continue;
+    }
+    b.name = id;
+    if (nodes::findNode(b.name) || b.name == "SubTree") {
+      report(*t, "behaviour " + b.name + " has the name of a primitive node");
+      continue;
+    }
+    if (find(b.name)) {
+      report(*t, "behaviour " + b.name + " is defined twice");
+      continue;
+    }
+    for (const Behaviour& other : added)
+      if (other.name == b.name) report(*t, "behaviour " + b.name + " is defined twice");
+    const char* kind = t->Attribute("kind");
+    if (!kind || std::strcmp(kind, "Action") == 0) {
+      b.kind = nodes::NodeKind::Action;
+    } else if (std::strcmp(kind, "Condition") == 0) {
+      b.kind = nodes::NodeKind::Condition;
+    } else {
+      report(*t, std::string("kind must be Action or Condition, got \"") + kind + "\"");
+    }
+    if (const char* gp = t->Attribute("gp")) {
+      if (std::strcmp(gp, "never") == 0) b.gp = GpUse::Never;
+      else if (std::strcmp(gp, "optional") == 0) b.gp = GpUse::Optional;
+      else report(*t, std::string("gp must be \"never\" or \"optional\", got \"") + gp + "\"");
+    }
+    if (const char* d = t->Attribute("description")) b.description = d;
+    for (std::size_t i = 0;; ++i) {
+      const char* spec = t->Attribute(("arg" + std::to_string(i)).c_str());
+      if (!spec) break;
+      std::string s = spec;
+      const auto colon = s.find(':');
+      const std::string code = s.substr(0, colon);
+      const auto type = nodes::argTypeFromCode(code);
+      if (!type || nodes::info(*type).entry) {
+        report(*t, "arg" + std::to_string(i) + " must start with a literal type (i8, angle8, fx53, f32, f5, n100), got \"" + code + "\"");
+        break;
+      }
+      b.params.push_back(*type);
+      std::string description = colon == std::string::npos ? "" : s.substr(colon + 1);
+      while (!description.empty() && description.front() == ' ') description.erase(0, 1);
+      b.param_descriptions.push_back(description);
+    }
+    for (const tinyxml2::XMLAttribute* a = t->FirstAttribute(); a; a = a->Next()) {
+      const std::string n = a->Name();
+      const bool known = n == "ID" || n == "kind" || n == "gp" || n == "description" ||
+                         (n.rfind("arg", 0) == 0 && n.size() > 3 &&
+                          n.find_first_not_of("0123456789", 3) == std::string::npos &&
+                          std::stoul(n.substr(3)) < b.params.size());
+      if (!known) report(*t, "unknown attribute " + n + " on a behaviour");
+    }
+    int children = 0;
+    for (const tinyxml2::XMLElement* c = t->FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
+    if (children != 1) {
+      report(*t, "behaviour " + b.name + " must have exactly one child (its body), has " + std::to_string(children));
+      continue;
+    }
+    b.body = t->FirstChildElement();
+    added.push_back(std::move(b));
+  }
+  if (out.size() != before) return false;
+  // Bodies may use behaviours of this file, so they are checked with all of them known.
+  const std::size_t old = behaviours_.size();
+  for (Behaviour& b : added) behaviours_.push_back(std::move(b));
+  for (std::size_t i = old; i < behaviours_.size(); ++i) checkBehaviourBody(behaviours_[i], *this, out);
+  if (out.size() != before) {
+    behaviours_.resize(old);
+    return false;
+  }
+  documents_.push_back(std::move(doc));
+  return true;
+}
+
+}  // namespace swarmbt::xml

@@ -1,0 +1,261 @@
+#include "xml/tree_document.h"
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <set>
+
+#include "bt/file_io.h"
+#include "nodes/manifest.h"
+#include "xml/builder.h"
+#include "xml/element_path.h"
+#include "xml/xml_errors.h"
+
+namespace swarmbt::xml {
+namespace {
+
+using tinyxml2::XMLElement;
+
+bool is(const XMLElement& e, const char* name) { return std::strcmp(e.Name(), name) == 0; }
+
+/// Rewrites one element, in place, from any accepted input form to compact syntax.
+class Normaliser {
+ public:
+  Normaliser(const std::string& file, const BehaviourLibrary& library, bt::Diagnostics& out)
+      : file_(file), library_(library), out_(out) {}
+
+  void element(XMLElement& e) {
+    const std::string tag = e.Name();
+    if (tag == "Action" || tag == "Condition" || tag == "Control" || tag == "Decorator") explicitForm(e, tag);
+    if (is(e, "SubTreePlus")) e.SetName("SubTree");
+    if (is(e, "SubTree")) {
+      e.DeleteAttribute("__shared_blackboard");  // written by `swarmbt groot` (SPEC §14)
+      e.DeleteAttribute("_autoremap");
+    }
+    if (is(e, "Repeati")) e.SetName("Repeat");
+    if (is(e, "Repeat") && e.Attribute("num_cycles") && !e.Attribute("arg0")) {
+      e.SetAttribute("arg0", e.Attribute("num_cycles"));  // BehaviorTree.CPP's own port name
+      e.DeleteAttribute("num_cycles");
+    }
+    // Groot adds name="ID" to every node and may add its own bookkeeping attributes.
+    if (const char* n = e.Attribute("name"); n && (std::strcmp(n, e.Name()) == 0 || grootName(e) == n))
+      e.DeleteAttribute("name");
+    e.DeleteAttribute("_uid");
+    e.DeleteAttribute("_fullpath");
+    for (XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) element(*c);
+  }
+
+ private:
+  std::string grootName(const XMLElement& e) const {
+    const nodes::NodeSpec* spec = nodes::findNode(e.Name());
+    return spec ? std::string(spec->groot_name) : std::string(e.Name());
+  }
+
+  void explicitForm(XMLElement& e, const std::string& tag) {
+    const char* id = e.Attribute("ID");
+    if (!id || !*id) {
+      out_.push_back({file_, e.GetLineNum(), elementPath(e), "<" + tag + "> needs an ID naming the node"});
+      return;
+    }
+    const std::string name = id;
+    // The category must match: a leaf as Action/Condition, a control node as Control, ...
+    std::string expected;
+    if (const nodes::NodeSpec* spec = nodes::findNode(name)) {
+      expected = spec->leaf() ? "Action or Condition" : std::string(nodes::toString(spec->kind));
+    } else if (library_.find(name)) {
+      expected = "Action or Condition";
+    }
+    const bool leafTag = tag == "Action" || tag == "Condition";
+    if (!expected.empty() && (leafTag ? expected != "Action or Condition" : expected != tag)) {
+      out_.push_back({file_, e.GetLineNum(), elementPath(e),
+                      "<" + tag + " ID=\"" + name + "\">: " + name + " is a" +
+                          (expected[0] == 'A' ? "n " : " ") + expected + " node"});
+    }
+    e.SetName(name.c_str());
+    e.DeleteAttribute("ID");
+  }
+
+  const std::string& file_;
+  const BehaviourLibrary& library_;
+  bt::Diagnostics& out_;
+};
+
+/// Tree IDs reached from a tree through SubTree elements.
+void subtreeRefs(const XMLElement& e, std::vector<const XMLElement*>& refs) {
+  if (is(e, "SubTree")) refs.push_back(&e);
+  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) subtreeRefs(*c, refs);
+}
+
+}  // namespace
+
+TreeDocument::TreeDocument() : dom_(std::make_unique<tinyxml2::XMLDocument>(true, tinyxml2::COLLAPSE_WHITESPACE)) {}
+TreeDocument::TreeDocument(TreeDocument&&) noexcept = default;
+TreeDocument& TreeDocument::operator=(TreeDocument&&) noexcept = default;
+TreeDocument::~TreeDocument() = default;
+
+tinyxml2::XMLElement* TreeDocument::rootElement() { return dom_->RootElement(); }
+const tinyxml2::XMLElement* TreeDocument::rootElement() const { return dom_->RootElement(); }
+
+std::vector<std::string> TreeDocument::treeIds() const {
+  std::vector<std::string> ids;
+  if (const XMLElement* root = rootElement())
+    for (const XMLElement* t = root->FirstChildElement("BehaviorTree"); t; t = t->NextSiblingElement("BehaviorTree"))
+      ids.emplace_back(t->Attribute("ID") ? t->Attribute("ID") : "");
+  return ids;
+}
+
+const XMLElement* TreeDocument::tree(std::string_view id) const {
+  if (const XMLElement* root = rootElement())
+    for (const XMLElement* t = root->FirstChildElement("BehaviorTree"); t; t = t->NextSiblingElement("BehaviorTree"))
+      if (const char* tid = t->Attribute("ID"); tid && id == tid) return t;
+  return nullptr;
+}
+XMLElement* TreeDocument::tree(std::string_view id) {
+  return const_cast<XMLElement*>(static_cast<const TreeDocument*>(this)->tree(id));
+}
+const XMLElement* TreeDocument::mainBody() const {
+  const XMLElement* t = tree(main_);
+  return t ? t->FirstChildElement() : nullptr;
+}
+XMLElement* TreeDocument::mainBody() {
+  return const_cast<XMLElement*>(static_cast<const TreeDocument*>(this)->mainBody());
+}
+
+TreeDocument TreeDocument::fromElement(const XMLElement& body, std::string file) {
+  TreeDocument d;
+  d.file_ = std::move(file);
+  d.main_ = "MainTree";
+  XMLElement* root = d.dom_->NewElement("root");
+  root->SetAttribute("main_tree_to_execute", "MainTree");
+  d.dom_->InsertEndChild(root);
+  XMLElement* tree = d.dom_->NewElement("BehaviorTree");
+  tree->SetAttribute("ID", "MainTree");
+  root->InsertEndChild(tree);
+  tree->InsertEndChild(body.DeepClone(d.dom_.get()));
+  return d;
+}
+
+std::optional<TreeDocument> readTreeFile(const std::string& path, const BehaviourLibrary& library,
+                                         bt::Diagnostics& out) {
+  std::string why;
+  const auto text = bt::readTextFile(path, &why);
+  if (!text) {
+    out.push_back({path, 0, "", "cannot read the file: " + why});
+    return std::nullopt;
+  }
+  return readTreeText(*text, path, library, out);
+}
+
+std::optional<TreeDocument> readTreeText(std::string_view text, const std::string& file,
+                                         const BehaviourLibrary& library, bt::Diagnostics& out) {
+  TreeDocument doc;
+  doc.file_ = file;
+  tinyxml2::XMLDocument& dom = *doc.dom_;
+  if (dom.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+    out.push_back({file, dom.ErrorID() == tinyxml2::XML_ERROR_EMPTY_DOCUMENT ? 0 : dom.ErrorLineNum(), "",
+                   describeXmlError(dom)});
+    return std::nullopt;
+  }
+  const std::size_t before = out.size();
+  auto report = [&](const XMLElement& e, std::string message) {
+    out.push_back({file, e.GetLineNum(), elementPath(e), std::move(message)});
+  };
+
+  XMLElement* top = dom.RootElement();
+  if (is(*top, "BehaviorTree")) {
+    // A bare <BehaviorTree> (thesis Figure 7.14): give it a <root>; moving keeps line numbers.
+    XMLElement* root = dom.NewElement("root");
+    dom.InsertAfterChild(top, root);
+    root->InsertEndChild(top);
+    if (!top->Attribute("ID")) top->SetAttribute("ID", "MainTree");
+    top = root;
+  } else if (!is(*top, "root")) {
+    report(*top, std::string("expected <root> or <BehaviorTree> as the document element, got <") + top->Name() + ">");
+    return std::nullopt;
+  }
+
+  // Trees, and the elements of <root> that are not trees.
+  std::vector<XMLElement*> trees;
+  std::set<std::string> ids;
+  for (XMLElement* e = top->FirstChildElement(); e;) {
+    XMLElement* next = e->NextSiblingElement();
+    if (is(*e, "TreeNodesModel")) {
+      top->DeleteChild(e);  // a palette for Groot; `swarmbt groot` writes it anew
+    } else if (is(*e, "BehaviorTree")) {
+      trees.push_back(e);
+    } else {
+      report(*e, std::string("unexpected element <") + e->Name() + "> in <root>: expected <BehaviorTree>");
+    }
+    e = next;
+  }
+  if (trees.empty()) {
+    out.push_back({file, top->GetLineNum(), "", "no <BehaviorTree> in the file"});
+    return std::nullopt;
+  }
+  if (trees.size() == 1 && !trees[0]->Attribute("ID")) trees[0]->SetAttribute("ID", "MainTree");
+  for (XMLElement* t : trees) {
+    const char* id = t->Attribute("ID");
+    if (!id || !*id) {
+      report(*t, "<BehaviorTree> needs an ID when the file has several trees");
+      continue;
+    }
+    if (!ids.insert(id).second) report(*t, std::string("two trees have the ID \"") + id + "\"");
+    for (const tinyxml2::XMLAttribute* a = t->FirstAttribute(); a; a = a->Next())
+      if (std::strcmp(a->Name(), "ID") != 0 && std::strcmp(a->Name(), "_fullpath") != 0)
+        report(*t, std::string("unknown attribute ") + a->Name() + " on <BehaviorTree>");
+    t->DeleteAttribute("_fullpath");
+    int children = 0;
+    for (const XMLElement* c = t->FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
+    if (children != 1) report(*t, "<BehaviorTree> must have exactly one child node, has " + std::to_string(children));
+  }
+
+  if (const char* format = top->Attribute("BTCPP_format");
+      format && std::strcmp(format, "3") != 0 && std::strcmp(format, "4") != 0)
+    report(*top, std::string("BTCPP_format must be 3 or 4, got \"") + format + "\"");
+  if (const char* main = top->Attribute("main_tree_to_execute")) {
+    doc.main_ = main;
+    if (!ids.count(doc.main_)) report(*top, "main_tree_to_execute names no tree: \"" + doc.main_ + "\"");
+  } else if (trees.size() == 1 && trees[0]->Attribute("ID")) {
+    doc.main_ = trees[0]->Attribute("ID");
+  } else {
+    report(*top, "several trees and no main_tree_to_execute: say which tree runs");
+  }
+  if (out.size() != before) return std::nullopt;
+
+  Normaliser normaliser(file, library, out);
+  for (XMLElement* t : trees) normaliser.element(*t->FirstChildElement());
+  if (out.size() != before) return std::nullopt;
+
+  for (XMLElement* t : trees) checkElement(*t->FirstChildElement(), library, out, file);
+
+  // SubTree references must not form a cycle.
+  std::map<std::string, std::vector<const XMLElement*>> refs;
+  for (XMLElement* t : trees) subtreeRefs(*t->FirstChildElement(), refs[t->Attribute("ID")]);
+  std::map<std::string, int> state;  // 0 new, 1 on the path, 2 done
+  std::vector<std::string> path;
+  std::function<void(const std::string&)> dfs = [&](const std::string& id) {
+    state[id] = 1;
+    path.push_back(id);
+    for (const XMLElement* r : refs[id]) {
+      const std::string target = r->Attribute("ID") ? r->Attribute("ID") : "";
+      if (!refs.count(target)) continue;  // reported by checkElement
+      if (state[target] == 1) {
+        std::string chain;
+        for (auto it = std::find(path.begin(), path.end(), target); it != path.end(); ++it) chain += *it + " -> ";
+        report(*r, "SubTree " + target + " recurses (" + chain + target + ")");
+      } else if (state[target] == 0) {
+        dfs(target);
+      }
+    }
+    path.pop_back();
+    state[id] = 2;
+  };
+  for (XMLElement* t : trees)
+    if (state[t->Attribute("ID")] == 0) dfs(t->Attribute("ID"));
+
+  if (out.size() != before) return std::nullopt;
+  return doc;
+}
+
+}  // namespace swarmbt::xml
