@@ -112,7 +112,10 @@ const bool kRegistered = registerCommand(
        sub.add_option("--seed", o->seed, "Seed of the tree's random generator (default 1)");
        sub.add_option("--set", o->sets,
                       "NAME=VALUE: a read-only entry held at VALUE before every tick, or the start value of "
-                      "sscr/vscr; VALUE is a number or [r;theta]");
+                      "sscr/vscr; VALUE is a number or [r;theta]. Repeat the flag for several entries.")
+           ->expected(1)
+           ->allow_extra_args(false)
+           ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
        addLibraryOption(sub, o->libraries);
        sub.footer("Entries not set hold what a robot sensing nothing reads: vprox=[0;0], vattr=vrecr=vhome=vlift=[1;0], "
                   "sn=sr=sp=0. pvote and vvote are reset to 0 before every tick. Vectors print as [r, theta], "

@@ -43,7 +43,10 @@ bool writeOutput(const std::string& path, const std::string& text, const std::st
 
 void addLibraryOption(CLI::App& app, std::vector<std::string>& files) {
   app.add_option("--library", files, "Extra behaviour library file(s), loaded after the shipped one")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->expected(1)
+           ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 }  // namespace swarmbt::app

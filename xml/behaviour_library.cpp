@@ -72,12 +72,13 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
       report(*t, "behaviour " + b.name + " has the name of a primitive node");
       continue;
     }
-    if (find(b.name)) {
-      report(*t, "behaviour " + b.name + " is defined twice");
+    const Behaviour* earlier = find(b.name);
+    for (const Behaviour& other : added)
+      if (other.name == b.name) earlier = &other;
+    if (earlier) {
+      report(*t, "behaviour " + b.name + " is already defined at " + earlier->file + ":" + std::to_string(earlier->line));
       continue;
     }
-    for (const Behaviour& other : added)
-      if (other.name == b.name) report(*t, "behaviour " + b.name + " is defined twice");
     const char* kind = t->Attribute("kind");
     if (!kind || std::strcmp(kind, "Action") == 0) {
       b.kind = nodes::NodeKind::Action;
