@@ -1,0 +1,71 @@
+// `swarmbt snapshot TRACE --time T -o frame.svg`: one frame of a run as SVG, drawn as the
+// replay page draws it (viz/scene_svg.h).
+#include <iostream>
+#include <memory>
+
+#include "app/command.h"
+#include "bt/file_io.h"
+#include "viz/png_export.h"
+#include "viz/scene_svg.h"
+#include "viz/svg_text.h"
+#include "viz/trace.h"
+
+namespace swarmbt::app {
+namespace {
+
+struct SnapshotOptions {
+  std::string trace;
+  std::string output;
+  std::optional<double> time_s;
+  bool png = false;
+};
+
+/// frame.svg -> frame.png; other names get .png appended.
+std::string pngPath(const std::string& svg) {
+  if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".svg") == 0) return svg.substr(0, svg.size() - 4) + ".png";
+  return svg + ".png";
+}
+
+std::function<int()> setupSnapshot(CLI::App& app) {
+  auto opt = std::make_shared<SnapshotOptions>();
+  app.add_option("TRACE", opt->trace, "trace written by `swarmbt simulate --trace`")->required();
+  app.add_option("-t,--time", opt->time_s, "seconds since the start of the run (default: the last step)");
+  app.add_option("-o,--output", opt->output, "the SVG file to write")->required();
+  app.add_flag("--png", opt->png, "also write a PNG beside it (needs rsvg-convert, package librsvg2-bin)");
+  return [opt] {
+    bt::Diagnostics diagnostics;
+    const std::optional<viz::Trace> trace = viz::readTrace(opt->trace, diagnostics);
+    if (!trace) {
+      std::cerr << bt::formatAll(diagnostics);
+      return 1;
+    }
+    const double t = opt->time_s.value_or(trace->duration_s());
+    if (!(t >= 0.0 && t <= trace->duration_s() + 1e-9)) {
+      std::cerr << opt->trace << ": --time " << viz::formatNumber(t, 4) << " is outside the run, 0 to "
+                << viz::formatNumber(trace->duration_s(), 4) << " s\n";
+      return 1;
+    }
+    const std::size_t step = viz::stepAt(*trace, t);
+    std::string error;
+    if (!bt::writeFileAtomic(opt->output, viz::sceneSvg(*trace, step, true), &error)) {
+      std::cerr << opt->output << ": cannot write: " << error << "\n";
+      return 1;
+    }
+    std::cerr << "wrote " << opt->output << ": " << viz::timeLabel(trace->steps[step]) << "\n";
+    if (opt->png) {
+      const std::string png = pngPath(opt->output);
+      if (!viz::svgToPng(opt->output, png, 1.0, &error)) {
+        std::cerr << png << ": " << error << "\n";
+        return 1;
+      }
+      std::cerr << "wrote " << png << "\n";
+    }
+    return 0;
+  };
+}
+
+const bool kRegistered =
+    registerCommand({"snapshot", "Draw one frame of a simulation trace as SVG (for reports)", setupSnapshot});
+
+}  // namespace
+}  // namespace swarmbt::app

@@ -1,0 +1,163 @@
+// Opens replay pages in a real headless browser (Debian's chromium) and checks, from the DOM
+// after the page's script ran, that the page loaded the trace and that moving the time slider
+// moves the robots to where the trace and `swarmbt snapshot` put them.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "tests/viz/fixture_trace.h"
+#include "tests/viz/test_util.h"
+#include "viz/scene_svg.h"
+#include "viz/svg_text.h"
+#include "viz/trace.h"
+
+namespace swarmbt::viz {
+namespace {
+
+using testing::attribute;
+using testing::firstTag;
+using testing::firstText;
+using testing::groupWithId;
+using testing::shellQuote;
+using testing::tagWithId;
+
+/// The browser: $SWARMBT_CHROMIUM, else Debian's chromium; "" when there is none.
+std::string findChromium() {
+  if (const char* env = std::getenv("SWARMBT_CHROMIUM"); env && *env) return env;
+  for (const char* path : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
+    if (::access(path, X_OK) == 0) return path;
+  return "";
+}
+
+/// The DOM of `url` after its scripts ran, as chromium --dump-dom prints it.
+std::string dumpDom(const std::string& chromium, const std::string& url, const testing::TempDir& dir) {
+  static int run = 0;
+  const std::string profile = dir.file("profile" + std::to_string(run++));
+  std::filesystem::create_directories(profile);
+  const std::string command =
+      "timeout 120 " + shellQuote(chromium) +
+      " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking"
+      " --disable-component-update --disable-sync --user-data-dir=" +
+      shellQuote(profile) + " --virtual-time-budget=5000 --dump-dom " + shellQuote(url) + " 2>" +
+      shellQuote(dir.file("chromium.log"));
+  const testing::RunResult result = testing::runCommand(command, false);
+  EXPECT_EQ(result.exit_code, 0) << command << "\n" << testing::readText(dir.file("chromium.log"));
+  return result.output;
+}
+
+/// What a robot looks like in a page or an SVG: the attributes the replay changes.
+std::string robotLook(const std::string& doc, int i) {
+  const std::string g = groupWithId(doc, "robot-" + std::to_string(i));
+  const std::string circle = firstTag(g, "circle"), text = firstTag(g, "text");
+  return attribute(firstTag(g, "g"), "transform") + " heading " + attribute(firstTag(g, "line"), "transform") +
+         " fill " + attribute(circle, "fill") + " stroke " + attribute(circle, "stroke") + " label '" +
+         firstText(g, "text") + "' " + attribute(text, "fill");
+}
+
+std::string loadLook(const std::string& doc, int id) {
+  const std::string g = groupWithId(doc, "load-" + std::to_string(id));
+  const std::string polygon = firstTag(g, "polygon");
+  return attribute(firstTag(g, "g"), "transform") + " " + attribute(firstTag(g.substr(1), "g"), "transform") +
+         " opacity " + attribute(firstTag(g, "g"), "opacity") + " fill-opacity " + attribute(polygon, "fill-opacity") +
+         " dash " + attribute(polygon, "stroke-dasharray");
+}
+
+TEST(ReplayBrowser, ReplayPageLoadsTheTraceAndTheSliderMovesTheRobots) {
+  const std::string chromium = findChromium();
+  if (chromium.empty())
+    GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the replay page was NOT checked in a "
+                    "browser";
+  testing::TempDir dir("browser");
+  const testing::FixtureSpec spec{.robots = 16, .loads = 3, .duration_s = 130, .t_explore_s = 10};
+  const std::string trace_path = dir.file("run.trace");
+  testing::writeText(trace_path, testing::fixtureTrace(spec));
+  const std::string html = dir.file("run.html");
+  const std::string svg = dir.file("frame.svg");
+  const std::string exe = shellQuote(SWARMBT_EXE);
+  ASSERT_EQ(testing::runCommand(exe + " replay " + shellQuote(trace_path) + " -o " + shellQuote(html)).exit_code, 0);
+  ASSERT_EQ(testing::runCommand(exe + " snapshot " + shellQuote(trace_path) + " --time 5 -o " + shellQuote(svg)).exit_code, 0);
+
+  const std::string start = dumpDom(chromium, "file://" + html, dir);
+  const std::string at5 = dumpDom(chromium, "file://" + html + "#t=5", dir);
+
+  // The script ran and read the whole trace.
+  for (const std::string* dom : {&start, &at5}) {
+    EXPECT_EQ(firstText(*dom, "div id=\"status\""), "16 robots, 3 loads, 130.0 s") << dom->substr(0, 2000);
+    EXPECT_EQ(attribute(firstTag(*dom, "body"), "data-ready"), "1");
+  }
+  EXPECT_EQ(attribute(tagWithId(start, "scene"), "data-step"), "0");
+  EXPECT_EQ(firstText(start, "span id=\"clock\""), "t = 0.1 s (explore)");
+  EXPECT_EQ(attribute(tagWithId(at5, "scene"), "data-step"), "49");
+  EXPECT_EQ(attribute(tagWithId(at5, "scene"), "data-time"), "5");
+  EXPECT_EQ(firstText(at5, "span id=\"clock\""), "t = 5.0 s (explore)");
+  EXPECT_EQ(attribute(firstTag(at5, "input id=\"slider\""), "max"), "1299");
+
+  // Moving the slider moved robot 0 to where the trace has it at 5 s.
+  bt::Diagnostics diagnostics;
+  const auto trace = readTrace(trace_path, diagnostics);
+  ASSERT_TRUE(trace.has_value()) << bt::formatAll(diagnostics);
+  const SceneLayout L = sceneLayout(trace->header);
+  auto expected = [&](std::size_t step, int robot) {
+    const RobotSample& r = trace->steps[step].robots[robot];
+    return "translate(" + formatNumber(L.xPx(r.x_m), 2) + " " + formatNumber(L.yPx(r.y_m), 2) + ")";
+  };
+  const std::string robot0_start = attribute(tagWithId(start, "robot-0"), "transform");
+  const std::string robot0_at5 = attribute(tagWithId(at5, "robot-0"), "transform");
+  EXPECT_EQ(robot0_start, expected(0, 0));
+  EXPECT_EQ(robot0_at5, expected(49, 0));
+  EXPECT_NE(robot0_start, robot0_at5);
+
+  // Every robot and load is drawn as `swarmbt snapshot --time 5` draws it: porters 2 and 3
+  // with their platforms up in group 1, load 1 carried.
+  const std::string snapshot = testing::readText(svg);
+  for (int i = 0; i < spec.robots; ++i) EXPECT_EQ(robotLook(at5, i), robotLook(snapshot, i)) << "robot " << i;
+  for (int id = 1; id <= spec.loads; ++id) EXPECT_EQ(loadLook(at5, id), loadLook(snapshot, id)) << "load " << id;
+  EXPECT_NE(robotLook(at5, 2).find("fill #1f77b4 stroke #1f77b4 label '1' #ffffff"), std::string::npos)
+      << robotLook(at5, 2);
+  EXPECT_NE(loadLook(at5, 1).find("fill-opacity 0.6 dash none"), std::string::npos) << loadLook(at5, 1);
+  EXPECT_NE(robotLook(start, 2), robotLook(at5, 2));
+  EXPECT_EQ(firstText(at5, "text id=\"time\""), firstText(snapshot, "text id=\"time\""));
+}
+
+TEST(ReplayBrowser, PlayButtonAdvancesTheReplay) {
+  const std::string chromium = findChromium();
+  if (chromium.empty())
+    GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the replay page was NOT checked in a "
+                    "browser";
+  testing::TempDir dir("play");
+  const std::string trace_path = dir.file("run.trace");
+  testing::writeText(trace_path, testing::fixtureTrace());
+  const std::string html = dir.file("run.html");
+  ASSERT_EQ(testing::runCommand(shellQuote(SWARMBT_EXE) + " replay " + shellQuote(trace_path) + " -o " + shellQuote(html))
+                .exit_code,
+            0);
+  // Press play, as a user would, with a script added at the end of the page. The browser runs
+  // the page on virtual time (--virtual-time-budget=5000: 5 s pass at once, the same each run).
+  auto playAt = [&](const std::string& speed) {
+    std::string page = testing::readText(html);
+    page.insert(page.rfind("</body>"), "<script>document.getElementById('speed').value = '" + speed +
+                                           "'; document.getElementById('play').click();</script>");
+    const std::string path = dir.file("play" + speed + ".html");
+    testing::writeText(path, page);
+    return dumpDom(chromium, "file://" + path, dir);
+  };
+  // At 32x the 10 s run is over after 0.3 s: the replay stopped at the last step.
+  const std::string fast = playAt("32");
+  EXPECT_EQ(firstText(fast, "div id=\"status\""), "4 robots, 2 loads, 10.0 s");
+  EXPECT_EQ(attribute(tagWithId(fast, "scene"), "data-step"), "99");
+  EXPECT_EQ(firstText(fast, "button id=\"play\""), "Play");
+  EXPECT_EQ(firstText(fast, "span id=\"clock\""), "t = 10.0 s (control)");
+  // At 1x it is still playing, somewhere after the start and before the end.
+  const std::string slow = playAt("1");
+  const std::string step = attribute(tagWithId(slow, "scene"), "data-step");
+  ASSERT_FALSE(step.empty()) << slow.substr(0, 2000);
+  EXPECT_GT(std::stoi(step), 0) << "playing moved the replay forward";
+  EXPECT_LT(std::stoi(step), 99);
+  EXPECT_EQ(firstText(slow, "button id=\"play\""), "Pause");
+  EXPECT_NE(attribute(tagWithId(slow, "robot-0"), "transform"),
+            attribute(tagWithId(testing::readText(html), "robot-0"), "transform"));
+}
+
+}  // namespace
+}  // namespace swarmbt::viz

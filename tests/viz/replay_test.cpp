@@ -1,0 +1,146 @@
+#include "viz/replay.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/viz/fixture_trace.h"
+#include "tests/viz/test_util.h"
+#include "viz/json.h"
+#include "viz/scene_svg.h"
+#include "viz/svg_text.h"
+
+namespace swarmbt::viz {
+namespace {
+
+Trace load(const testing::FixtureSpec& spec = {}) {
+  bt::Diagnostics diagnostics;
+  auto trace = parseTrace(testing::fixtureTrace(spec), "t.trace", diagnostics);
+  EXPECT_TRUE(trace.has_value()) << bt::formatAll(diagnostics);
+  return trace ? *trace : Trace{};
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+/// The JSON the page's script reads.
+JsonValue embeddedData(const std::string& html) {
+  const std::string open = "<script id=\"trace-data\" type=\"application/json\">";
+  const std::size_t from = html.find(open) + open.size();
+  const std::string json = html.substr(from, html.find("</script>", from) - from);
+  std::string error;
+  auto data = parseJson(json, &error);
+  EXPECT_TRUE(data.has_value()) << error;
+  return data ? *data : JsonValue{};
+}
+
+TEST(ReplayPage, IsOneSelfContainedFile) {
+  const std::string html = replayHtml(load(), "run.trace");
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_EQ(html.find("http"), std::string::npos) << "no network address may appear in the page";
+  EXPECT_EQ(html.find(" src="), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_EQ(html.find("@import"), std::string::npos);
+  EXPECT_EQ(html.find("{{"), std::string::npos) << "every placeholder is filled";
+  EXPECT_NE(html.find("<title>swarmbt replay: run.trace</title>"), std::string::npos);
+  EXPECT_NE(html.find("<div id=\"info\">scenario fixture, seed 7, control period 0.1 s, exploration 1 s + controller 9 s; "
+                      "fitness 0.8 (normalised 0.467), lifted 1, delivered 1</div>"),
+            std::string::npos);
+  EXPECT_NE(html.find("<input id=\"slider\" type=\"range\" min=\"0\" max=\"99\""), std::string::npos);
+  for (const char* speed : {">1x<", ">2x<", ">4x<", ">8x<", ">16x<", ">32x<"}) EXPECT_NE(html.find(speed), std::string::npos);
+  EXPECT_NE(html.find("<button id=\"play\""), std::string::npos);
+}
+
+TEST(ReplayPage, DrawsTheFirstFrameAsTheSnapshotDoes) {
+  const Trace trace = load();
+  const std::string html = replayHtml(trace, "run.trace");
+  EXPECT_NE(html.find(sceneSvg(trace, 0, false)), std::string::npos);
+}
+
+TEST(ReplayPage, EmbedsTheTraceRoundedToMillimetres) {
+  const Trace trace = load();
+  const JsonValue data = embeddedData(replayHtml(trace, "run.trace"));
+  EXPECT_EQ(data.find("status")->string, "4 robots, 2 loads, 10.0 s");
+  EXPECT_EQ(data.find("robots")->number, 4);
+  ASSERT_EQ(data.find("loadIds")->array.size(), 2u);
+  EXPECT_EQ(data.find("loadIds")->array[1].number, 2);
+  EXPECT_EQ(data.find("scale")->number, 100);
+  EXPECT_EQ(data.find("ox")->number, 270);
+  EXPECT_EQ(data.find("oy")->number, 300);
+  EXPECT_EQ(data.find("palette")->array.size(), kGroupPalette.size());
+  const auto& t = data.find("t")->array;
+  const auto& control = data.find("control")->array;
+  const auto& R = data.find("R")->array;
+  const auto& L = data.find("L")->array;
+  ASSERT_EQ(t.size(), trace.steps.size());
+  ASSERT_EQ(control.size(), trace.steps.size());
+  ASSERT_EQ(R.size(), trace.steps.size());
+  ASSERT_EQ(L.size(), trace.steps.size());
+  for (std::size_t k = 0; k < trace.steps.size(); ++k) {
+    const TraceStep& s = trace.steps[k];
+    EXPECT_EQ(t[k].number, s.t_s);
+    EXPECT_EQ(control[k].number, s.control ? 1 : 0);
+    ASSERT_EQ(R[k].array.size(), 5 * s.robots.size());
+    for (std::size_t i = 0; i < s.robots.size(); ++i) {
+      EXPECT_EQ(R[k].array[5 * i].number, roundTo(s.robots[i].x_m, 3));
+      EXPECT_EQ(R[k].array[5 * i + 1].number, roundTo(s.robots[i].y_m, 3));
+      EXPECT_EQ(R[k].array[5 * i + 2].number, roundTo(s.robots[i].heading_rad, 3));
+      EXPECT_EQ(R[k].array[5 * i + 3].number, s.robots[i].platform);
+      EXPECT_EQ(R[k].array[5 * i + 4].number, s.robots[i].group);
+    }
+    ASSERT_EQ(L[k].array.size(), 4 * s.loads.size());
+    for (std::size_t j = 0; j < s.loads.size(); ++j) {
+      EXPECT_EQ(L[k].array[4 * j].number, roundTo(s.loads[j].x_m, 3));
+      EXPECT_EQ(L[k].array[4 * j + 2].number, roundTo(s.loads[j].angle_rad, 3));
+      EXPECT_EQ(L[k].array[4 * j + 3].number, static_cast<int>(s.loads[j].state));
+    }
+  }
+}
+
+TEST(ReplayPage, EmbedsTheLayoutExactly) {
+  // An arena of 7.1234 m: 84.23... px per metre and an origin with many decimals; the page must
+  // compute its pixels from the very same numbers as sceneSvg().
+  Trace trace = load();
+  trace.header.xmin_m = -3.6234;
+  trace.header.xmax_m = 3.5;
+  const SceneLayout L = sceneLayout(trace.header);
+  ASSERT_NE(roundTo(L.scale_px_per_m, 2), L.scale_px_per_m);
+  const JsonValue data = embeddedData(replayHtml(trace, "run.trace"));
+  EXPECT_EQ(data.find("scale")->number, L.scale_px_per_m);
+  EXPECT_EQ(data.find("ox")->number, L.origin_x_px);
+  EXPECT_EQ(data.find("oy")->number, L.origin_y_px);
+}
+
+TEST(ReplayPage, AThesisLengthRunOfSixteenRobotsIsSmallEnoughToMail) {
+  const Trace trace = load({.robots = 16, .loads = 3, .duration_s = 130, .t_explore_s = 10});
+  ASSERT_EQ(trace.steps.size(), 1300u);
+  const std::string html = replayHtml(trace, "run.trace");
+  ::testing::Test::RecordProperty("replay_bytes", static_cast<int>(html.size()));
+  EXPECT_LT(html.size(), 1'500'000u) << "the issue asks for well under 5 MB";
+}
+
+TEST(ReplayPage, ScenarioNamesCannotBreakOutOfTheScript) {
+  Trace trace = load();
+  trace.header.scenario = "</script><script>alert(1)</script>{{DATA}}";
+  const std::string html = replayHtml(trace, "<b>");
+  EXPECT_EQ(count(html, "</script>"), 2u);  // the data element and the program
+  EXPECT_EQ(count(html, "<script"), 2u);
+  EXPECT_NE(html.find("<title>swarmbt replay: &lt;b&gt;</title>"), std::string::npos);
+  EXPECT_EQ(count(html, "\"R\":["), 1u);  // the data went in once, where it belongs
+}
+
+TEST(ReplayPage, WritesTheFileAndReportsFailures) {
+  testing::TempDir dir("replay");
+  std::string error;
+  ASSERT_TRUE(writeReplay(load(), dir.file("run.html"), &error)) << error;
+  const std::string html = testing::readText(dir.file("run.html"));
+  EXPECT_EQ(html, replayHtml(load(), "run.html"));
+  EXPECT_FALSE(writeReplay(load(), dir.file("missing/run.html"), &error));
+  EXPECT_EQ(error, "No such file or directory");
+  EXPECT_FALSE(writeReplay(Trace{}, dir.file("empty.html"), &error));
+  EXPECT_EQ(error, "the trace has no steps to show");
+}
+
+}  // namespace
+}  // namespace swarmbt::viz
