@@ -31,7 +31,8 @@ class Rng {
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   /// Uniform integer in [lo, hi] (inclusive); hi >= lo.
   std::int64_t uniformInt(std::int64_t lo, std::int64_t hi) {
-    const std::uint64_t span = static_cast<std::uint64_t>(hi - lo) + 1;
+    // Unsigned arithmetic: hi - lo overflows std::int64_t for wide ranges (same bits, no UB).
+    const std::uint64_t span = static_cast<std::uint64_t>(hi) - static_cast<std::uint64_t>(lo) + 1;
     if (span == 0) return static_cast<std::int64_t>(next());  // the full 64-bit range
     // Lemire's multiply-shift with rejection: unbiased.
     std::uint64_t x = next();
@@ -45,7 +46,7 @@ class Rng {
         low = static_cast<std::uint64_t>(m);
       }
     }
-    return lo + static_cast<std::int64_t>(m >> 64);
+    return static_cast<std::int64_t>(static_cast<std::uint64_t>(lo) + static_cast<std::uint64_t>(m >> 64));
   }
   /// True with probability p.
   bool bernoulli(double p) { return uniform() < p; }

@@ -36,6 +36,7 @@ const std::array<ArgTypeInfo, 10> kInfos{{
 }};
 
 std::string fixed3(double v) {
+  if (v == 0.0) v = 0.0;  // ceil(-0.5) is -0: no "-0.000"
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3f", v);
   return buf;

@@ -49,6 +49,11 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
     out.push_back({file, e.GetLineNum(), elementPath(e), std::move(message)});
   };
   const tinyxml2::XMLElement* root = doc->RootElement();
+  if (!root) {  // only comments or a declaration
+    out.push_back(
+        {file, 0, "", "no element in the file: a behaviour library is a <root> of <BehaviorTree ID=...> elements"});
+    return false;
+  }
   if (std::strcmp(root->Name(), "root") != 0) {
     report(*root, "a behaviour library is a <root> of <BehaviorTree ID=...> elements");
     return false;
@@ -109,12 +114,18 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
       while (!description.empty() && description.front() == ' ') description.erase(0, 1);
       b.param_descriptions.push_back(description);
     }
+    // arg0..arg(declared-1) are declared (a bad type code among them is reported above, once);
+    // any other attribute, "arg01" or "arg99999999999999999999" too, is unknown.
+    std::size_t declared = 0;
+    while (t->Attribute(("arg" + std::to_string(declared)).c_str())) ++declared;
+    auto isDeclaredArg = [&](const std::string& n) {
+      for (std::size_t k = 0; k < declared; ++k)
+        if (n == "arg" + std::to_string(k)) return true;
+      return false;
+    };
     for (const tinyxml2::XMLAttribute* a = t->FirstAttribute(); a; a = a->Next()) {
       const std::string n = a->Name();
-      const bool known = n == "ID" || n == "kind" || n == "gp" || n == "description" ||
-                         (n.rfind("arg", 0) == 0 && n.size() > 3 &&
-                          n.find_first_not_of("0123456789", 3) == std::string::npos &&
-                          std::stoul(n.substr(3)) < b.params.size());
+      const bool known = n == "ID" || n == "kind" || n == "gp" || n == "description" || isDeclaredArg(n);
       if (!known) report(*t, "unknown attribute " + n + " on a behaviour");
     }
     int children = 0;

@@ -296,6 +296,12 @@ bt::Node* Builder::visitBehaviour(const XMLElement& e, const Behaviour& b) {
 }
 
 bt::Node* Builder::visitSubTree(const XMLElement& e) {
+  if (!calls_.empty()) {
+    // A body lives in the library file, where a SubTree would name another behaviour (and one
+    // naming its own behaviour would recurse for ever in expandDocument).
+    error(e, "a behaviour body cannot hold a SubTree: use the behaviour by its name");
+    return nullptr;
+  }
   const char* id = e.Attribute("ID");
   if (!id) {
     error(e, "SubTree needs an ID naming a BehaviorTree of this file");

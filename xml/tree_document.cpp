@@ -163,6 +163,17 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
   };
 
   XMLElement* top = dom.RootElement();
+  if (!top) {  // only comments or a declaration: tinyxml2 parses it without an element
+    out.push_back({file, 0, "", "no element in the file: expected <root> or <BehaviorTree>"});
+    return std::nullopt;
+  }
+  if (const XMLElement* extra = top->NextSiblingElement()) {
+    // tinyxml2 accepts several document elements; all but the first would be lost.
+    out.push_back({file, extra->GetLineNum(), "",
+                   std::string("malformed XML: a second document element <") + extra->Name() +
+                       "> (a file holds one <root> or one <BehaviorTree>)"});
+    return std::nullopt;
+  }
   if (is(*top, "BehaviorTree")) {
     // A bare <BehaviorTree> (thesis Figure 7.14): give it a <root>; moving keeps line numbers.
     XMLElement* root = dom.NewElement("root");

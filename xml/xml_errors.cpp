@@ -15,6 +15,9 @@ std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
     case XMLError::XML_ERROR_PARSING_DECLARATION: what = "the <?xml ...?> declaration is badly formed"; break;
     case XMLError::XML_ERROR_PARSING_CDATA: what = "a CDATA section is badly formed"; break;
     case XMLError::XML_ERROR_PARSING: what = "the document cannot be parsed"; break;
+    case XMLError::XML_ELEMENT_DEPTH_EXCEEDED:
+      what = "elements are nested more than " + std::to_string(TINYXML2_MAX_ELEMENT_DEPTH) + " deep";
+      break;
     default: what = doc.ErrorName(); break;
   }
   return "malformed XML: " + what;

@@ -1,0 +1,543 @@
+// The core subcommands of the `swarmbt` program (issue 2): check, fmt, expand, tick. Each test
+// runs the built program (SWARMBT_EXE) in a temporary directory of its own and compares its
+// stdout, stderr and exit status with what the issue and SPEC §3-§6 say.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace swarmbt {
+namespace {
+
+namespace fs = std::filesystem;
+using Lines = std::vector<std::string>;
+
+struct Result {
+  int status = -1;  // exit status; -1 if the program did not exit normally
+  std::string out, err;
+};
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Lines lines(const std::string& text) {
+  Lines out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+/// The vector field `name` of a tick line, [r, θ].
+std::pair<double, double> vectorField(const std::string& line, const std::string& name) {
+  const auto at = line.find("\"" + name + "\":[");
+  if (at == std::string::npos) return {NAN, NAN};
+  const auto start = at + name.size() + 4;
+  const auto comma = line.find(',', start);
+  return {std::stod(line.substr(start, comma - start)), std::stod(line.substr(comma + 1))};
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() / ("swarmbt-cli-" + std::to_string(::getpid()) + "-" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "run");  // captured output, apart from the files under test
+    fs::create_directories(work());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs `swarmbt ARGS...` in the work directory.
+  Result run(const std::vector<std::string>& args) {
+    std::string command = "cd " + quote(work().string()) + " && " + quote(SWARMBT_EXE);
+    for (const auto& a : args) command += " " + quote(a);
+    command += " >" + quote((dir_ / "run/out").string()) + " 2>" + quote((dir_ / "run/err").string());
+    const int raw = std::system(command.c_str());
+    Result r;
+    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(dir_ / "run/out");
+    r.err = slurp(dir_ / "run/err");
+    return r;
+  }
+
+  /// Writes a file in the work directory.
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(work() / name, std::ios::binary) << text;
+  }
+  std::string read(const std::string& name) { return slurp(work() / name); }
+  /// Copies a fixture of tests/data/xml into the work directory.
+  void copyFixture(const std::string& name) {
+    fs::copy_file(fs::path(SWARMBT_SOURCE_DIR) / "tests/data/xml" / name, work() / name);
+  }
+  std::string fixture(const std::string& name) { return slurp(fs::path(SWARMBT_SOURCE_DIR) / "tests/data/xml" / name); }
+  /// Names of the files in the work directory, sorted.
+  Lines listing() {
+    Lines names;
+    for (const auto& e : fs::directory_iterator(work())) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  fs::path work() const { return dir_ / "work"; }
+
+ private:
+  fs::path dir_;
+};
+
+const char* kExploration = R"(<BehaviorTree ID="MainTree">
+  <ReactiveFallback>
+    <ReactiveSequence>
+      <Ifsect arg0="{vprox}" arg1="0" arg2="127"/>
+      <Mulav arg0="{vscr}" arg1="{vzero}" arg2="-1.000" arg3="{vprox}"/>
+      <Movpv arg0="{vvote}" arg1="{vscr}" arg2="64"/>
+    </ReactiveSequence>
+    <Movcv arg0="{vvote}" arg1="0"/>
+  </ReactiveFallback>
+</BehaviorTree>
+)";
+
+const char* kBadTree = R"(<BehaviorTree>
+  <ReactiveSequence>
+    <Mulav arg0="{vprox}" arg1="{vhome}" arg2="-5.000" arg3="{vprox}"/>
+    <Ifprob arg0="{sn}" arg1="5.3" arg2="0"/>
+    <Zorglub/>
+  </ReactiveSequence>
+</BehaviorTree>
+)";
+
+const Lines kBadTreeProblems{
+    "bad.xml:3: /BehaviorTree[MainTree]/ReactiveSequence/Mulav: arg0 is written, but {vprox} is read-only",
+    "bad.xml:4: /BehaviorTree[MainTree]/ReactiveSequence/Ifprob: arg1 must be a multiple of 0.125 (5.3 fixed point), "
+    "got \"5.3\"; the nearest legal values are 5.250 and 5.375",
+    "bad.xml:5: /BehaviorTree[MainTree]/ReactiveSequence/Zorglub: unknown node <Zorglub>",
+};
+
+// ---------------------------------------------------------------- check
+
+TEST_F(CliTest, CheckPrintsOkWithNodesAndDepthForGoodFiles) {
+  write("exploration.xml", kExploration);
+  write("one.xml", "<BehaviorTree><Attraction arg0=\"2.5\"/></BehaviorTree>");
+  copyFixture("canonical.xml");
+  const Result r = run({"check", "exploration.xml", "one.xml", "canonical.xml"});
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.out, "exploration.xml: ok (6 nodes, depth 2)\none.xml: ok (1 node, depth 0)\n"
+                   "canonical.xml: ok (14 nodes, depth 4)\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST_F(CliTest, CheckReportsAllProblemsOnStderrAndExits1) {
+  write("good.xml", kExploration);
+  write("bad.xml", kBadTree);
+  const Result r = run({"check", "good.xml", "bad.xml", "good.xml"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, "good.xml: ok (6 nodes, depth 2)\ngood.xml: ok (6 nodes, depth 2)\n");
+  EXPECT_EQ(lines(r.err), kBadTreeProblems);
+}
+
+TEST_F(CliTest, CheckNamesMissingEmptyAndMalformedFiles) {
+  write("empty.xml", "");
+  write("broken.xml", "<root>\n  <BehaviorTree ID=\"A\">\n    <Stop>\n  </BehaviorTree>\n</root>\n");
+  const Result r = run({"check", "none.xml", "empty.xml", "broken.xml"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(lines(r.err), (Lines{"none.xml: cannot read the file: No such file or directory",
+                                 "empty.xml: empty file: expected an XML document with <root> or <BehaviorTree>",
+                                 "broken.xml:3: malformed XML: a closing tag does not match its opening tag"}));
+}
+
+TEST_F(CliTest, CheckNeedsAFile) {
+  const Result r = run({"check"});
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("FILE is required"), std::string::npos) << r.err;
+}
+
+TEST_F(CliTest, EveryCoreCommandHasHelp) {
+  for (const char* command : {"check", "fmt", "expand", "tick"}) {
+    const Result r = run({command, "--help"});
+    EXPECT_EQ(r.status, 0) << command;
+    EXPECT_NE(r.out.find("Usage:"), std::string::npos) << command << ": " << r.out;
+    EXPECT_NE(r.out.find("--library"), std::string::npos) << command;
+  }
+  const Result top = run({"--help"});
+  EXPECT_EQ(top.status, 0);
+  for (const char* command : {"check", "fmt", "expand", "tick"}) EXPECT_NE(top.out.find(command), std::string::npos);
+}
+
+TEST_F(CliTest, BadCommandsAndFlagsGiveANonZeroExit) {
+  write("t.xml", kExploration);
+  const std::vector<std::vector<std::string>> bad{
+      {},
+      {"nosuchcommand"},
+      {"check", "--bogus", "t.xml"},
+      {"fmt"},
+      {"fmt", "t.xml", "--bogus"},
+      {"expand"},
+      {"tick"},
+      {"tick", "t.xml", "--ticks", "0"},
+      {"tick", "t.xml", "--ticks", "abc"},
+      {"tick", "t.xml", "--ticks"},
+      {"tick", "t.xml", "--seed", "x"},
+      {"tick", "t.xml", "--set"},
+      {"tick", "t.xml", "--library", "missing.xml"},
+  };
+  for (const auto& args : bad) {
+    const Result r = run(args);
+    EXPECT_NE(r.status, 0) << ::testing::PrintToString(args);
+    EXPECT_NE(r.status, -1) << "crashed: " << ::testing::PrintToString(args);
+    EXPECT_FALSE(r.err.empty()) << ::testing::PrintToString(args);
+  }
+}
+
+// ---------------------------------------------------------------- fmt
+
+TEST_F(CliTest, FmtWritesCanonicalCompactXmlOnStdout) {
+  copyFixture("explicit_v4.xml");
+  copyFixture("messy_compact.xml");
+  for (const char* name : {"explicit_v4.xml", "messy_compact.xml"}) {
+    const Result r = run({"fmt", name});
+    EXPECT_EQ(r.status, 0) << name;
+    EXPECT_EQ(r.out, fixture("canonical.xml")) << name;
+    EXPECT_EQ(r.err, "") << name;
+    EXPECT_EQ(read(name), fixture(name)) << "fmt without -i changed " << name;
+  }
+}
+
+TEST_F(CliTest, FmtOfItsOwnOutputIsTheIdentity) {
+  copyFixture("groot1_v3.xml");
+  const Result first = run({"fmt", "groot1_v3.xml"});
+  ASSERT_EQ(first.status, 0) << first.err;
+  EXPECT_EQ(first.out, fixture("groot1_v3.canonical.xml"));
+  write("once.xml", first.out);
+  const Result second = run({"fmt", "once.xml"});
+  EXPECT_EQ(second.status, 0);
+  EXPECT_EQ(second.out, first.out);
+}
+
+TEST_F(CliTest, FmtInPlaceRewritesTheFileAndLeavesNoTemporaryFile) {
+  copyFixture("messy_compact.xml");
+  const Result r = run({"fmt", "-i", "messy_compact.xml"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(read("messy_compact.xml"), fixture("canonical.xml"));
+  EXPECT_EQ(listing(), Lines{"messy_compact.xml"});
+  // Idempotent, with the long flag too.
+  const Result again = run({"fmt", "--in-place", "messy_compact.xml"});
+  EXPECT_EQ(again.status, 0);
+  EXPECT_EQ(read("messy_compact.xml"), fixture("canonical.xml"));
+  EXPECT_EQ(listing(), Lines{"messy_compact.xml"});
+}
+
+TEST_F(CliTest, FmtOfABadFileChangesNothingAndExits1) {
+  write("bad.xml", kBadTree);
+  const Result r = run({"fmt", "-i", "bad.xml"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(lines(r.err), kBadTreeProblems);
+  EXPECT_EQ(read("bad.xml"), kBadTree);
+  EXPECT_EQ(listing(), Lines{"bad.xml"});
+  const Result toStdout = run({"fmt", "bad.xml"});
+  EXPECT_EQ(toStdout.status, 1);
+  EXPECT_EQ(toStdout.out, "");
+}
+
+// ---------------------------------------------------------------- expand
+
+const char* kWithBehaviours = R"(<root main_tree_to_execute="Main">
+  <BehaviorTree ID="Main">
+    <ReactiveFallback>
+      <Avoidance/>
+      <SubTree ID="Gather"/>
+    </ReactiveFallback>
+  </BehaviorTree>
+  <BehaviorTree ID="Gather">
+    <ReactiveSequence>
+      <NeighbourCount arg0="-2" arg1="3"/>
+      <Attraction arg0="2.5"/>
+    </ReactiveSequence>
+  </BehaviorTree>
+</root>
+)";
+
+const char* kWithBehavioursExpanded = R"(<root main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <ReactiveSequence>
+        <Mulav arg0="{vscr}" arg1="{vzero}" arg2="0.500" arg3="{vprox}"/>
+        <Ifsect arg0="{vscr}" arg1="0" arg2="127"/>
+        <Mulav arg0="{vvote}" arg1="{vzero}" arg2="-5.000" arg3="{vprox}"/>
+      </ReactiveSequence>
+      <ReactiveSequence>
+        <Ifprob arg0="{sn}" arg1="-2.000" arg2="3.000"/>
+        <ReactiveSequence>
+          <ReactiveFallback>
+            <ReactiveSequence>
+              <Ifprob arg0="{sn}" arg1="15.000" arg2="0.500"/>
+              <Mulav arg0="{vscr}" arg1="{vzero}" arg2="2.500" arg3="{vattr}"/>
+            </ReactiveSequence>
+            <Movcv arg0="{vscr}" arg1="0"/>
+          </ReactiveFallback>
+          <Mulav arg0="{vvote}" arg1="{vscr}" arg2="-5.000" arg3="{vprox}"/>
+        </ReactiveSequence>
+      </ReactiveSequence>
+    </ReactiveFallback>
+  </BehaviorTree>
+</root>
+)";
+
+TEST_F(CliTest, ExpandGivesPrimitiveNodesOnly) {
+  write("tree.xml", kWithBehaviours);
+  const Result r = run({"expand", "tree.xml"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, kWithBehavioursExpanded);
+  EXPECT_EQ(r.err, "");
+  // The expansion is a good tree, and already canonical.
+  write("expanded.xml", r.out);
+  EXPECT_EQ(run({"check", "expanded.xml"}).out, "expanded.xml: ok (14 nodes, depth 5)\n");
+  EXPECT_EQ(run({"fmt", "expanded.xml"}).out, r.out);
+  EXPECT_EQ(run({"expand", "expanded.xml"}).out, r.out);
+}
+
+TEST_F(CliTest, ExpandWritesToAFileWithOutput) {
+  write("tree.xml", kWithBehaviours);
+  const Result r = run({"expand", "tree.xml", "-o", "out.xml"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(read("out.xml"), kWithBehavioursExpanded);
+  EXPECT_EQ(listing(), (Lines{"out.xml", "tree.xml"}));
+}
+
+TEST_F(CliTest, ExpandOfABadFileExits1) {
+  write("bad.xml", kBadTree);
+  const Result r = run({"expand", "bad.xml"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(lines(r.err), kBadTreeProblems);
+}
+
+// ---------------------------------------------------------------- --library
+
+const char* kUserLibrary = R"(<root>
+  <BehaviorTree ID="Wander" kind="Action" arg0="f5: strength">
+    <Mulav arg0="{vvote}" arg1="{vzero}" arg2="$arg0" arg3="{vattr}"/>
+  </BehaviorTree>
+  <BehaviorTree ID="Crowded" kind="Condition" arg0="fx53: centre">
+    <NeighbourCount arg0="15" arg1="$arg0"/>
+  </BehaviorTree>
+</root>
+)";
+
+const char* kUsesLibrary = R"(<BehaviorTree>
+  <ReactiveFallback>
+    <Crowded arg0="2.5"/>
+    <Wander arg0="-2"/>
+  </ReactiveFallback>
+</BehaviorTree>
+)";
+
+TEST_F(CliTest, LibraryAddsUserBehavioursToEveryCommand) {
+  write("mine.xml", kUserLibrary);
+  write("tree.xml", kUsesLibrary);
+  write("plain.xml", kExploration);
+  // Without the library the behaviours are unknown.
+  const Result without = run({"check", "tree.xml"});
+  EXPECT_EQ(without.status, 1);
+  EXPECT_EQ(lines(without.err), (Lines{"tree.xml:3: /BehaviorTree[MainTree]/ReactiveFallback/Crowded: unknown node <Crowded>",
+                                       "tree.xml:4: /BehaviorTree[MainTree]/ReactiveFallback/Wander: unknown node <Wander>"}));
+  // --library before the files takes one file; every later name is a tree.
+  const Result check = run({"check", "--library", "mine.xml", "tree.xml", "plain.xml"});
+  EXPECT_EQ(check.status, 0) << check.err;
+  EXPECT_EQ(check.out, "tree.xml: ok (3 nodes, depth 1)\nplain.xml: ok (6 nodes, depth 2)\n");
+  const Result fmt = run({"fmt", "tree.xml", "--library", "mine.xml"});
+  EXPECT_EQ(fmt.status, 0) << fmt.err;
+  EXPECT_EQ(fmt.out, R"(<root main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <Crowded arg0="2.500"/>
+      <Wander arg0="-2.000"/>
+    </ReactiveFallback>
+  </BehaviorTree>
+</root>
+)");
+  const Result expand = run({"expand", "--library", "mine.xml", "tree.xml"});
+  EXPECT_EQ(expand.status, 0) << expand.err;
+  EXPECT_EQ(expand.out, R"(<root main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback>
+      <Ifprob arg0="{sn}" arg1="15.000" arg2="2.500"/>
+      <Mulav arg0="{vvote}" arg1="{vzero}" arg2="-2.000" arg3="{vattr}"/>
+    </ReactiveFallback>
+  </BehaviorTree>
+</root>
+)");
+  // sn = 0: not crowded, so Wander votes -2 vattr = (2, π) with vattr = (1, 0).
+  const Result tick = run({"tick", "--library", "mine.xml", "tree.xml", "--ticks", "2"});
+  EXPECT_EQ(tick.status, 0) << tick.err;
+  EXPECT_EQ(tick.out, "{\"tick\":1,\"status\":\"SUCCESS\",\"pvote\":0,\"vvote\":[2,-3.141592653589793],\"sscr\":0,\"vscr\":[0,0]}\n"
+                      "{\"tick\":2,\"status\":\"SUCCESS\",\"pvote\":0,\"vvote\":[2,-3.141592653589793],\"sscr\":0,\"vscr\":[0,0]}\n");
+}
+
+TEST_F(CliTest, ABadLibraryIsReportedAndExits1) {
+  write("lib.xml", R"(<root>
+  <BehaviorTree ID="Loop">
+    <Sequence>
+      <Loop/>
+    </Sequence>
+  </BehaviorTree>
+</root>
+)");
+  write("tree.xml", kExploration);
+  for (const char* command : {"check", "fmt", "expand", "tick"}) {
+    const Result r = run({command, "tree.xml", "--library", "lib.xml"});
+    EXPECT_EQ(r.status, 1) << command;
+    EXPECT_EQ(r.out, "") << command;
+    EXPECT_EQ(r.err, "lib.xml:4: /BehaviorTree[Loop]/Sequence/Loop: behaviour Loop uses itself (Loop -> Loop)\n") << command;
+  }
+}
+
+// ---------------------------------------------------------------- tick
+
+TEST_F(CliTest, TickPrintsOneJsonLineOfTheIssuesForm) {
+  write("t.xml", "<BehaviorTree><Movcv arg0=\"{vvote}\" arg1=\"0\"/></BehaviorTree>");
+  const Result r = run({"tick", "t.xml", "--set", "vscr=[0.5;3.14159]"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "{\"tick\":1,\"status\":\"SUCCESS\",\"pvote\":0,\"vvote\":[1,0],\"sscr\":0,\"vscr\":[0.5,3.14159]}\n");
+  EXPECT_EQ(r.err, "");
+}
+
+TEST_F(CliTest, TickTicksNTimesAndPrintsEveryTick) {
+  write("t.xml", "<BehaviorTree><Sequence><Movcs arg0=\"{pvote}\" arg1=\"-128\"/><Mulas arg0=\"{sscr}\" arg1=\"{sscr}\" "
+                 "arg2=\"0.5\" arg3=\"{sn}\"/></Sequence></BehaviorTree>");
+  // sn is held at 3 before every tick; sscr starts at 10 and keeps its value between ticks.
+  const Result r = run({"tick", "t.xml", "--ticks", "3", "--set", "sn=3", "--set", "sscr=10"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.out), (Lines{
+                              "{\"tick\":1,\"status\":\"SUCCESS\",\"pvote\":-128,\"vvote\":[0,0],\"sscr\":11.5,\"vscr\":[0,0]}",
+                              "{\"tick\":2,\"status\":\"SUCCESS\",\"pvote\":-128,\"vvote\":[0,0],\"sscr\":13,\"vscr\":[0,0]}",
+                              "{\"tick\":3,\"status\":\"SUCCESS\",\"pvote\":-128,\"vvote\":[0,0],\"sscr\":14.5,\"vscr\":[0,0]}",
+                          }));
+}
+
+TEST_F(CliTest, TickHoldsReadOnlyEntriesAndStartsFromTheDefaults) {
+  // vvote = vhome + vprox: --set values before every tick; unset entries hold the defaults
+  // of a robot sensing nothing: vattr = vlift = (1, 0).
+  write("t.xml", R"(<BehaviorTree><Sequence>
+  <Mulav arg0="{vvote}" arg1="{vhome}" arg2="1" arg3="{vprox}"/>
+  <Mulav arg0="{vscr}" arg1="{vattr}" arg2="1" arg3="{vlift}"/>
+</Sequence></BehaviorTree>)");
+  const Result r = run({"tick", "t.xml", "--ticks", "2", "--set", "vhome=[1;0]", "--set", "{vprox}=[1;1.5707963267948966]"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  const std::string line = "\"status\":\"SUCCESS\",\"pvote\":0,\"vvote\":[1.4142135623730951,0.7853981633974483],"
+                           "\"sscr\":0,\"vscr\":[2,0]}";
+  EXPECT_EQ(lines(r.out), (Lines{"{\"tick\":1," + line, "{\"tick\":2," + line}));
+}
+
+TEST_F(CliTest, TickPrintsAnglesInMinusPiToPi) {
+  write("t.xml", "<BehaviorTree><AlwaysSuccess/></BehaviorTree>");
+  EXPECT_EQ(run({"tick", "t.xml", "--set", "vscr=[1;3.141592653589793]"}).out,
+            "{\"tick\":1,\"status\":\"SUCCESS\",\"pvote\":0,\"vvote\":[0,0],\"sscr\":0,\"vscr\":[1,-3.141592653589793]}\n");
+  const auto [r, theta] = vectorField(run({"tick", "t.xml", "--set", "vscr=[2;7]"}).out, "vscr");
+  EXPECT_NEAR(r, 2.0, 1e-12);
+  EXPECT_NEAR(theta, 7 - 2 * std::numbers::pi, 1e-12);
+  EXPECT_EQ(run({"tick", "t.xml", "--set", "vscr=[0;2]"}).out,  // a zero vector has angle 0
+            "{\"tick\":1,\"status\":\"SUCCESS\",\"pvote\":0,\"vvote\":[0,0],\"sscr\":0,\"vscr\":[0,0]}\n");
+}
+
+TEST_F(CliTest, TickShowsTheOneWriteRule) {
+  // A tree writing vvote twice: RUNNING, and the second write happens on the next tick.
+  write("t.xml", R"(<BehaviorTree>
+  <Sequence>
+    <Movcv arg0="{vvote}" arg1="64"/>
+    <Movcv arg0="{vvote}" arg1="0"/>
+  </Sequence>
+</BehaviorTree>)");
+  const Result r = run({"tick", "t.xml", "--ticks", "3"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.out),
+            (Lines{"{\"tick\":1,\"status\":\"RUNNING\",\"pvote\":0,\"vvote\":[1,1.5707963267948966],\"sscr\":0,\"vscr\":[0,0]}",
+                   "{\"tick\":2,\"status\":\"SUCCESS\",\"pvote\":0,\"vvote\":[1,0],\"sscr\":0,\"vscr\":[0,0]}",
+                   "{\"tick\":3,\"status\":\"RUNNING\",\"pvote\":0,\"vvote\":[1,1.5707963267948966],\"sscr\":0,\"vscr\":[0,0]}"}));
+}
+
+TEST_F(CliTest, TickIsDeterministicForASeed) {
+  write("t.xml", kExploration);
+  const std::vector<std::string> base{"tick", "t.xml", "--ticks", "5", "--set", "vprox=[0.5;0.2]"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run(args);
+  };
+  const Result a = with({"--seed", "7"}), b = with({"--seed", "7"}), c = with({"--seed", "8"});
+  const Result d = with({}), e = with({"--seed", "1"});
+  for (const Result* r : {&a, &b, &c, &d, &e}) {
+    EXPECT_EQ(r->status, 0) << r->err;
+    EXPECT_EQ(lines(r->out).size(), 5u);
+  }
+  EXPECT_EQ(a.out, b.out);
+  EXPECT_NE(a.out, c.out);
+  EXPECT_EQ(d.out, e.out);  // the default seed is 1
+  // Every vote is a unit vector within ±π/2 of ∠(-vprox) = 0.2 - π.
+  for (const auto& line : lines(a.out)) {
+    const auto [r, theta] = vectorField(line, "vvote");
+    EXPECT_NEAR(r, 1.0, 1e-12) << line;
+    double offset = theta - (0.2 - std::numbers::pi);
+    while (offset < -std::numbers::pi) offset += 2 * std::numbers::pi;
+    while (offset >= std::numbers::pi) offset -= 2 * std::numbers::pi;
+    EXPECT_LE(std::abs(offset), std::numbers::pi / 2 + 1e-12) << line;
+  }
+}
+
+TEST_F(CliTest, TickRefusesBadSettings) {
+  write("t.xml", kExploration);
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"foo=1", "swarmbt tick: --set foo=1: unknown blackboard entry foo"},
+      {"vprox=3", "swarmbt tick: --set vprox=3: vprox is a vector: give [r;theta] with theta in radians"},
+      {"vprox={vhome}", "swarmbt tick: --set vprox={vhome}: vprox is a vector: give [r;theta] with theta in radians"},
+      {"sn=[1;0]", "swarmbt tick: --set sn=[1;0]: sn is a scalar: give a number"},
+      {"sn=abc", "swarmbt tick: --set sn=abc: the value is not a number, [r;theta] vector or {entry}"},
+      {"sn=", "swarmbt tick: --set sn=: the value is an empty value"},
+      {"vprox=[-1;0]", "swarmbt tick: --set vprox=[-1;0]: the value is a vector with a negative length"},
+      {"pvote=1", "swarmbt tick: --set pvote=1: pvote is reset before every tick and cannot be set"},
+      {"vvote=[1;0]", "swarmbt tick: --set vvote=[1;0]: vvote is reset before every tick and cannot be set"},
+      {"szero=1", "swarmbt tick: --set szero=1: szero is a constant and cannot be set"},
+      {"vzero=[1;0]", "swarmbt tick: --set vzero=[1;0]: vzero is a constant and cannot be set"},
+      {"sn", "swarmbt tick: --set sn: expected NAME=VALUE"},
+  };
+  for (const auto& [setting, message] : cases) {
+    const Result r = run({"tick", "t.xml", "--set", setting});
+    EXPECT_EQ(r.status, 1) << setting;
+    EXPECT_EQ(r.out, "") << setting;
+    EXPECT_EQ(r.err, message + "\n") << setting;
+  }
+}
+
+TEST_F(CliTest, TickOfABadOrMissingTreeExits1) {
+  write("bad.xml", kBadTree);
+  const Result r = run({"tick", "bad.xml"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(lines(r.err), kBadTreeProblems);
+  const Result missing = run({"tick", "none.xml"});
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_EQ(missing.err, "none.xml: cannot read the file: No such file or directory\n");
+}
+
+}  // namespace
+}  // namespace swarmbt
