@@ -28,6 +28,7 @@ add_subdirectory(sim)
 add_subdirectory(gp)
 add_subdirectory(viz)
 add_subdirectory(app)
+add_subdirectory(groot_templates)
 
 if(SWARMBT_TESTS)
   enable_testing()

@@ -6,12 +6,19 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace swarmbt::bt {
 
 std::optional<std::string> readTextFile(const std::string& path, std::string* error) {
+  // An ifstream opens a directory without complaint and then reads nothing: refuse it here.
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    if (error) *error = std::strerror(EISDIR);
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     if (error) *error = std::strerror(errno);

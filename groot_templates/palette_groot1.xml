@@ -1,0 +1,169 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- swarmbt node palette for Groot 1: every custom node of the node library and every behaviour of the behaviour library.
+     Generated from the node manifest by the build target groot_templates: do not edit. -->
+<root>
+  <TreeNodesModel>
+    <Decorator ID="Repeati">
+      <input_port name="arg0" type="int">n: number of child successes (n100)</input_port>
+      <MetadataFields>
+        <Metadata description="RUNNING until the child has succeeded n times (Algorithm 8)"/>
+      </MetadataFields>
+    </Decorator>
+    <Action ID="Movcs">
+      <output_port name="arg0" type="double">d: scalar entry written (S!)</output_port>
+      <input_port name="arg1" type="int">i: constant (i8)</input_port>
+      <MetadataFields>
+        <Metadata description="d &lt;- i"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Movcv">
+      <output_port name="arg0" type="Vector">d: vector entry written (V!)</output_port>
+      <input_port name="arg1" type="int">i: direction pi*i/128 (angle8)</input_port>
+      <MetadataFields>
+        <Metadata description="d &lt;- (1, pi*i/128)"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Movpv">
+      <output_port name="arg0" type="Vector">d: vector entry written (V!)</output_port>
+      <input_port name="arg1" type="Vector">s1: vector entry read (V)</input_port>
+      <input_port name="arg2" type="int">i: half-width pi*|i|/128 of the sector (angle8)</input_port>
+      <MetadataFields>
+        <Metadata description="d &lt;- unit vector at a random angle within the sector around s1"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Mulas">
+      <output_port name="arg0" type="double">d: scalar entry written (S!)</output_port>
+      <input_port name="arg1" type="double">s1: scalar entry read (S)</input_port>
+      <input_port name="arg2" type="double">f: real factor (f32)</input_port>
+      <input_port name="arg3" type="double">s2: scalar entry read (S)</input_port>
+      <MetadataFields>
+        <Metadata description="d &lt;- s1 + f*s2"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Mulav">
+      <output_port name="arg0" type="Vector">d: vector entry written (V!)</output_port>
+      <input_port name="arg1" type="Vector">s1: vector entry read (V)</input_port>
+      <input_port name="arg2" type="double">f: real factor (f32)</input_port>
+      <input_port name="arg3" type="Vector">s2: vector entry read (V)</input_port>
+      <MetadataFields>
+        <Metadata description="d &lt;- s1 + f*s2 (vectors)"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Rotav">
+      <output_port name="arg0" type="Vector">d: vector entry written (V!)</output_port>
+      <input_port name="arg1" type="Vector">s1: vector entry read (V)</input_port>
+      <input_port name="arg2" type="int">i: rotation pi*i/128 (angle8)</input_port>
+      <input_port name="arg3" type="Vector">s2: vector entry read (V)</input_port>
+      <MetadataFields>
+        <Metadata description="d &lt;- s1 + R(s2, pi*i/128)"/>
+      </MetadataFields>
+    </Action>
+    <Condition ID="Ifprob">
+      <input_port name="arg0" type="double">s1: scalar entry read (S)</input_port>
+      <input_port name="arg1" type="double">k: steepness (fx53)</input_port>
+      <input_port name="arg2" type="double">l: centre (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="SUCCESS with probability 1/(1+exp(k*(l-s1)))"/>
+      </MetadataFields>
+    </Condition>
+    <Condition ID="Ifsect">
+      <input_port name="arg0" type="Vector">s1: vector entry read (V)</input_port>
+      <input_port name="arg1" type="int">i: sector centre pi*i/128 (angle8)</input_port>
+      <input_port name="arg2" type="int">j: sector half-width pi*|j|/256 (i8)</input_port>
+      <MetadataFields>
+        <Metadata description="SUCCESS if s1 lies in the sector (j = 0: if |s1| &lt; 0.1)"/>
+      </MetadataFields>
+    </Condition>
+    <Action ID="Exploration">
+      <MetadataFields>
+        <Metadata description="Random walk: straight on, and a random new direction away from an obstacle ahead"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Stop">
+      <MetadataFields>
+        <Metadata description="Vote for no motion"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Attraction">
+      <input_port name="arg0" type="double">attraction (a &gt; 0) or repulsion (a &lt; 0) strength (f5)</input_port>
+      <MetadataFields>
+        <Metadata description="Move towards (a &gt; 0) or away from (a &lt; 0) neighbours, avoiding obstacles; straight on with no neighbour"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Recruitment">
+      <input_port name="arg0" type="double">recruitment (a &gt; 0) or anti-recruitment (a &lt; 0) strength (f5)</input_port>
+      <MetadataFields>
+        <Metadata description="Move towards (a &gt; 0) or away from (a &lt; 0) robots waiting under a lifting point, avoiding obstacles"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Position">
+      <MetadataFields>
+        <Metadata description="Move towards the nearest lifting point, avoiding obstacles"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Home">
+      <MetadataFields>
+        <Metadata description="Move towards the nest, avoiding obstacles"/>
+      </MetadataFields>
+    </Action>
+    <Condition ID="NeighbourCount">
+      <input_port name="arg0" type="double">steepness k (k &lt; 0: inverted) (fx53)</input_port>
+      <input_port name="arg1" type="double">centre l (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="SUCCESS with probability 1/(1+exp(k*(l-sn)))"/>
+      </MetadataFields>
+    </Condition>
+    <Condition ID="RecruiterCount">
+      <input_port name="arg0" type="double">steepness k (k &lt; 0: inverted) (fx53)</input_port>
+      <input_port name="arg1" type="double">centre l (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="SUCCESS with probability 1/(1+exp(k*(l-sr)))"/>
+      </MetadataFields>
+    </Condition>
+    <Condition ID="FixedProbability">
+      <input_port name="arg0" type="double">b, giving the probability 1/(1+exp(-b/4)) (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="SUCCESS with a fixed probability"/>
+      </MetadataFields>
+    </Condition>
+    <Condition ID="Porter">
+      <input_port name="arg0" type="double">b of FixedProbability (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="If another porter of the same load is near (sp &gt; 0) and the robot is not at a lifting point, SUCCESS with a fixed probability"/>
+      </MetadataFields>
+    </Condition>
+    <Condition ID="Nest">
+      <input_port name="arg0" type="double">b of FixedProbability (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="If the robot is at the nest (|vhome| &lt; 0.1), SUCCESS with a fixed probability"/>
+      </MetadataFields>
+    </Condition>
+    <Condition ID="LiftingPoint">
+      <input_port name="arg0" type="double">b of FixedProbability (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="If the robot is at a lifting point (|vlift| &lt; 0.1), SUCCESS with a fixed probability"/>
+      </MetadataFields>
+    </Condition>
+    <Condition ID="Item">
+      <input_port name="arg0" type="double">b of FixedProbability (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="If a load is seen (|vlift| &lt; 1), SUCCESS with a fixed probability"/>
+      </MetadataFields>
+    </Condition>
+    <Action ID="Avoidance">
+      <MetadataFields>
+        <Metadata description="With an obstacle close ahead (|vprox| &gt; 0.2), vote away from it and succeed; otherwise fail"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Pick">
+      <MetadataFields>
+        <Metadata description="At a lifting point vote to lift, otherwise move towards the lifting point"/>
+      </MetadataFields>
+    </Action>
+    <Action ID="Place">
+      <MetadataFields>
+        <Metadata description="At the nest vote to lower, otherwise move towards the nest"/>
+      </MetadataFields>
+    </Action>
+  </TreeNodesModel>
+</root>

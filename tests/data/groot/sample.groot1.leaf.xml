@@ -1,0 +1,80 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Written by swarmbt groot for Groot 1 (behaviours: leaf; source BTCPP_format: none). Convert back with: swarmbt compact FILE -->
+<!-- A sample controller for the Groot tests -->
+<root main_tree_to_execute="MainTree">
+  <BehaviorTree ID="MainTree">
+    <ReactiveFallback name="top">
+      <Action ID="Avoidance"/>
+      <!-- lift when a porter -->
+      <ReactiveSequence>
+        <Condition ID="Porter" arg0="1.000"/>
+        <Decorator ID="Repeati" arg0="3">
+          <Action ID="Mulav" arg0="{vvote}" arg1="{vlift}" arg2="-5.000" arg3="{vprox}"/>
+        </Decorator>
+      </ReactiveSequence>
+      <SubTree ID="Search" name="search" __shared_blackboard="true"/>
+    </ReactiveFallback>
+  </BehaviorTree>
+  <!-- the search for a load -->
+  <BehaviorTree ID="Search">
+    <Sequence>
+      <Condition ID="Ifsect" arg0="{vattr}" arg1="0" arg2="64"/>
+      <Action ID="Attraction" name="towards &amp; with" arg0="2.500"/>
+      <Action ID="Attraction" arg0="-1.250"/>
+      <Inverter>
+        <Condition ID="NeighbourCount" arg0="-1.500" arg1="2.000"/>
+      </Inverter>
+      <Action ID="Attraction" arg0="2.500"/>
+      <AlwaysSuccess/>
+    </Sequence>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Decorator ID="Repeati">
+      <input_port name="arg0" type="int">n: number of child successes (n100)</input_port>
+      <MetadataFields>
+        <Metadata description="RUNNING until the child has succeeded n times (Algorithm 8)"/>
+      </MetadataFields>
+    </Decorator>
+    <Action ID="Mulav">
+      <output_port name="arg0" type="Vector">d: vector entry written (V!)</output_port>
+      <input_port name="arg1" type="Vector">s1: vector entry read (V)</input_port>
+      <input_port name="arg2" type="double">f: real factor (f32)</input_port>
+      <input_port name="arg3" type="Vector">s2: vector entry read (V)</input_port>
+      <MetadataFields>
+        <Metadata description="d &lt;- s1 + f*s2 (vectors)"/>
+      </MetadataFields>
+    </Action>
+    <Condition ID="Ifsect">
+      <input_port name="arg0" type="Vector">s1: vector entry read (V)</input_port>
+      <input_port name="arg1" type="int">i: sector centre pi*i/128 (angle8)</input_port>
+      <input_port name="arg2" type="int">j: sector half-width pi*|j|/256 (i8)</input_port>
+      <MetadataFields>
+        <Metadata description="SUCCESS if s1 lies in the sector (j = 0: if |s1| &lt; 0.1)"/>
+      </MetadataFields>
+    </Condition>
+    <Action ID="Attraction">
+      <input_port name="arg0" type="double">attraction (a &gt; 0) or repulsion (a &lt; 0) strength (f5)</input_port>
+      <MetadataFields>
+        <Metadata description="Move towards (a &gt; 0) or away from (a &lt; 0) neighbours, avoiding obstacles; straight on with no neighbour"/>
+      </MetadataFields>
+    </Action>
+    <Condition ID="NeighbourCount">
+      <input_port name="arg0" type="double">steepness k (k &lt; 0: inverted) (fx53)</input_port>
+      <input_port name="arg1" type="double">centre l (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="SUCCESS with probability 1/(1+exp(k*(l-sn)))"/>
+      </MetadataFields>
+    </Condition>
+    <Condition ID="Porter">
+      <input_port name="arg0" type="double">b of FixedProbability (fx53)</input_port>
+      <MetadataFields>
+        <Metadata description="If another porter of the same load is near (sp &gt; 0) and the robot is not at a lifting point, SUCCESS with a fixed probability"/>
+      </MetadataFields>
+    </Condition>
+    <Action ID="Avoidance">
+      <MetadataFields>
+        <Metadata description="With an obstacle close ahead (|vprox| &gt; 0.2), vote away from it and succeed; otherwise fail"/>
+      </MetadataFields>
+    </Action>
+  </TreeNodesModel>
+</root>
