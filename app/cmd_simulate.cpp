@@ -1,0 +1,198 @@
+// swarmbt simulate TREE: run a homogeneous swarm with the tree in the collective-transport
+// simulator (sim/), K runs with seeds S, S+1, ..., and print their fitness.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "app/command.h"
+#include "app/common.h"
+#include "sim/evaluation.h"
+#include "sim/number_format.h"
+#include "sim/scenario.h"
+#include "sim/trace.h"
+#include "viz/replay.h"
+#include "viz/trace.h"
+#include "xml/builder.h"
+
+namespace swarmbt::app {
+namespace {
+
+struct SimulateOptions {
+  std::string tree;
+  std::string scenario;
+  std::optional<std::uint64_t> seed;
+  int runs = 1;
+  unsigned threads = 0;
+  bool json = false;
+  std::string trace;
+  std::string replay;
+  std::vector<std::string> libraries;
+};
+
+constexpr const char* kExplorationTree = R"(<BehaviorTree ID="MainTree"><Exploration/></BehaviorTree>)";
+
+std::string fixed(double v, int decimals = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s = buf;
+  return s == "-0.000" ? "0.000" : s;
+}
+
+// A factory that builds the document's tree for each robot. buildTree only reads the document
+// and the library, so the factory may run on several threads at once.
+sim::ControllerFactory factoryFor(std::shared_ptr<const xml::TreeDocument> doc,
+                                  std::shared_ptr<const xml::BehaviourLibrary> library) {
+  return [doc, library](std::size_t, std::uint64_t seed) {
+    bt::Diagnostics ignored;  // the tree was built once before the runs, without problems
+    return xml::buildTree(*doc, *library, seed, ignored);
+  };
+}
+
+void printText(const sim::Scenario& scenario, const std::vector<sim::Evaluation>& runs) {
+  std::ostringstream out;
+  const std::size_t n = scenario.loads.size();
+  for (const sim::Evaluation& e : runs) {
+    out << "seed " << e.seed << ": F " << fixed(e.fitness) << "  normalised " << fixed(e.normalised) << "  lifted "
+        << e.lifted << "/" << n << "  delivered " << e.delivered << "/" << n << "\n";
+    for (const sim::LoadResult& l : e.loads) {
+      out << "  load " << l.id << " (" << l.porters << " porters): f1 " << fixed(l.f1) << "  f2 " << fixed(l.f2)
+          << "  f3 " << fixed(l.f3) << "  " << (l.lifted ? "lifted" : "not lifted");
+      if (l.delivered) out << ", delivered at " << fixed(l.delivered_at_s, 1) << " s";
+      out << "\n";
+    }
+  }
+  const sim::MeanEvaluation m = sim::mean(runs);
+  out << "mean of " << runs.size() << " run" << (runs.size() == 1 ? "" : "s") << " (" << scenario.name
+      << "): F " << fixed(m.fitness) << "  normalised " << fixed(m.normalised) << "  lifted " << fixed(m.lifted, 2)
+      << "  delivered " << fixed(m.delivered, 2) << "\n";
+  std::cout << out.str();
+}
+
+void printJson(const sim::Scenario& scenario, const std::vector<sim::Evaluation>& runs) {
+  std::string s = "{\"scenario\":\"";
+  for (char c : scenario.name) {
+    if (c == '"' || c == '\\') s += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) s += c;
+  }
+  s += "\",\"runs\":[";
+  for (std::size_t k = 0; k < runs.size(); ++k) s += (k ? "," : "") + sim::toJson(runs[k]);
+  const sim::MeanEvaluation m = sim::mean(runs);
+  s += "],\"mean\":{\"fitness\":" + sim::formatShortest(m.fitness) + ",\"normalised\":" +
+       sim::formatShortest(m.normalised) + ",\"lifted\":" + sim::formatShortest(m.lifted) +
+       ",\"delivered\":" + sim::formatShortest(m.delivered) + "}}\n";
+  std::cout << s;
+}
+
+int runSimulate(const SimulateOptions& o) {
+  auto loaded = loadLibrary(o.libraries);
+  if (!loaded) return 1;
+  auto library = std::make_shared<xml::BehaviourLibrary>(std::move(*loaded));
+
+  sim::Scenario scenario = sim::thesisScenario();
+  if (!o.scenario.empty()) {
+    bt::Diagnostics problems;
+    auto s = sim::readScenarioFile(o.scenario, problems);
+    printDiagnostics(problems);
+    if (!s) return 1;
+    scenario = std::move(*s);
+  }
+
+  auto tree = loadTree(o.tree, *library);
+  if (!tree) return 1;
+  auto doc = std::make_shared<const xml::TreeDocument>(std::move(*tree));
+  {
+    bt::Diagnostics problems;
+    if (!xml::buildTree(*doc, *library, 1, problems)) {
+      printDiagnostics(problems);
+      return 1;
+    }
+  }
+  bt::Diagnostics problems;
+  auto exploreDoc = xml::readTreeText(kExplorationTree, "<exploration>", *library, problems);
+  if (!exploreDoc || !xml::buildTree(*exploreDoc, *library, 1, problems)) {
+    printDiagnostics(problems);
+    std::cerr << "swarmbt simulate: the behaviour library has no usable Exploration behaviour\n";
+    return 1;
+  }
+  const sim::ControllerFactory explore =
+      factoryFor(std::make_shared<const xml::TreeDocument>(std::move(*exploreDoc)), library);
+  const sim::ControllerFactory controller = factoryFor(doc, library);
+
+  const std::uint64_t first = o.seed.value_or(scenario.seed);
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < o.runs; ++k) seeds.push_back(first + static_cast<std::uint64_t>(k));
+
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  auto progress = [&](std::size_t done, std::size_t total) {
+    if (total < 2) return;
+    if (tty)
+      std::cerr << "\rsimulate: " << done << "/" << total << " runs" << (done == total ? "\n" : "") << std::flush;
+    else if (done == total || done % 10 == 0)
+      std::cerr << "simulate: " << done << "/" << total << " runs\n";
+  };
+
+  std::vector<sim::Evaluation> runs;
+  std::optional<sim::JsonLinesTrace> trace;
+  if (!o.trace.empty() || !o.replay.empty()) {
+    // The first run is traced; the others run as usual (the trace does not change a run).
+    trace.emplace();
+    runs.push_back(sim::evaluate(scenario, explore, controller, seeds[0], &*trace));
+    progress(1, seeds.size());
+    const auto rest = sim::evaluateMany(scenario, explore, controller, std::span(seeds).subspan(1), o.threads,
+                                        [&](std::size_t done, std::size_t total) { progress(done + 1, total + 1); });
+    runs.insert(runs.end(), rest.begin(), rest.end());
+  } else {
+    runs = sim::evaluateMany(scenario, explore, controller, seeds, o.threads, progress);
+  }
+
+  if (!o.trace.empty()) {
+    std::string why;
+    if (!trace->write(o.trace, &why)) {
+      std::cerr << "swarmbt simulate: cannot write " << o.trace << ": " << why << "\n";
+      return 1;
+    }
+  }
+  if (!o.replay.empty()) {
+    bt::Diagnostics traceProblems;
+    const auto parsed = viz::parseTrace(trace->text(), o.replay, traceProblems);
+    std::string why;
+    if (!parsed || !viz::writeReplay(*parsed, o.replay, &why)) {
+      printDiagnostics(traceProblems);
+      std::cerr << "swarmbt simulate: cannot write " << o.replay << (why.empty() ? "" : ": " + why) << "\n";
+      return 1;
+    }
+  }
+  if (o.json)
+    printJson(scenario, runs);
+  else
+    printText(scenario, runs);
+  return std::cout.flush() ? 0 : 1;
+}
+
+const bool kRegistered = registerCommand(
+    {"simulate", "Run a swarm with the tree in the collective-transport simulator and print the fitness",
+     [](CLI::App& sub) -> std::function<int()> {
+       auto o = std::make_shared<SimulateOptions>();
+       sub.add_option("TREE", o->tree, "Controller tree file (every robot runs it)")->required();
+       sub.add_option("--scenario", o->scenario, "Scenario file (default: the thesis' evolution scenario)")
+           ->check(CLI::ExistingFile);
+       sub.add_option("--seed", o->seed, "Seed of the first run (default: the scenario's seed)");
+       sub.add_option("--runs", o->runs, "Number of runs, with seeds S, S+1, ... (default 1)")
+           ->check(CLI::Range(1, 1000000));
+       sub.add_option("--threads", o->threads, "Threads (default 0: one per hardware thread)")
+           ->check(CLI::Range(0, 1024));
+       sub.add_flag("--json", o->json, "Print one JSON document instead of text");
+       sub.add_option("--trace", o->trace, "Write the first run's trace (JSON Lines, docs/trace-format.md)");
+       sub.add_option("--replay", o->replay, "Write the first run as a self-contained HTML replay page");
+       addLibraryOption(sub, o->libraries);
+       sub.footer("Each run: the robots explore for the scenario's exploration time (not scored), then run TREE "
+                  "for its controller time. Results do not depend on --threads.");
+       return [o] { return runSimulate(*o); };
+     }});
+
+}  // namespace
+}  // namespace swarmbt::app

@@ -1,0 +1,145 @@
+#include "sim/evaluation.h"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+#include <thread>
+
+#include "bt/random.h"
+#include "sim/constants.h"
+#include "sim/number_format.h"
+#include "sim/trace.h"
+#include "sim/world.h"
+
+namespace swarmbt::sim {
+
+std::uint64_t controllerSeed(std::uint64_t run_seed, std::size_t robot) { return bt::Rng::derive(run_seed, robot); }
+std::uint64_t explorationSeed(std::uint64_t run_seed, std::size_t robot) {
+  return bt::Rng::derive(bt::Rng::derive(run_seed, kExplorationStream), robot);
+}
+
+Evaluation fitnessOf(const World& world, std::uint64_t seed) {
+  Evaluation e;
+  e.seed = seed;
+  const double tSim = std::max(world.scoredTime_s(), kControlPeriod_s);
+  for (std::size_t k = 0; k < world.loadCount(); ++k) {
+    const LoadState& l = world.load(k);
+    LoadResult r;
+    r.id = l.id;
+    r.porters = l.geometry.porters;
+    r.lifted = l.lifted;
+    r.delivered = l.status == LoadStatus::Delivered;
+    r.delivered_at_s = r.delivered ? l.delivered_at_s : 0.0;
+    r.t_life_s = r.delivered ? std::max(l.delivered_at_s, kControlPeriod_s) : tSim;
+    double cover = 0;
+    for (double c : l.cover_s) cover += c;
+    r.t_cover_s = l.cover_s.empty() ? 0.0 : cover / static_cast<double>(l.cover_s.size());
+    r.x_initial_m = l.x_initial_m;
+    r.x_final_m = l.position_m.x;
+    r.f1 = (r.x_final_m - r.x_initial_m) / (r.t_life_s * kRobotSpeedMax_mps);
+    r.f2 = r.lifted ? 0.0 : -1.0;
+    r.f3 = r.t_cover_s / r.t_life_s;
+    e.fitness += r.f1 + r.f2 + r.f3;
+    e.lifted += r.lifted ? 1 : 0;
+    e.delivered += r.delivered ? 1 : 0;
+    e.loads.push_back(r);
+  }
+  const double n = static_cast<double>(e.loads.size());
+  e.normalised = n > 0 ? (e.fitness + n) / (3.0 * n) : 0.0;
+  return e;
+}
+
+Evaluation evaluate(const Scenario& scenario, const ControllerFactory& explore, const ControllerFactory& controller,
+                    std::uint64_t seed, TraceSink* trace, StageTimes* times) {
+  World world(scenario, seed);
+  world.enableTiming(times != nullptr);
+  const std::size_t n = world.robotCount();
+  std::vector<std::unique_ptr<bt::Tree>> exploreTrees(n), controlTrees(n);
+  std::vector<bt::Tree*> explorePtrs(n), controlPtrs(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (explore) exploreTrees[i] = explore(i, explorationSeed(seed, i));
+    if (controller) controlTrees[i] = controller(i, controllerSeed(seed, i));
+    explorePtrs[i] = exploreTrees[i].get();
+    controlPtrs[i] = controlTrees[i].get();
+  }
+  if (trace) trace->begin(world, seed);
+  for (int k = 0, steps = scenario.exploreSteps(); k < steps; ++k) {
+    world.step(explorePtrs);
+    if (trace) trace->step(world);
+  }
+  world.beginScoring();
+  for (int k = 0, steps = scenario.controlSteps(); k < steps && !world.allDelivered(); ++k) {
+    world.step(controlPtrs);
+    if (trace) trace->step(world);
+  }
+  Evaluation e = fitnessOf(world, seed);
+  if (trace) trace->end(e);
+  if (times) *times += world.stageTimes();
+  return e;
+}
+
+std::vector<Evaluation> evaluateMany(const Scenario& scenario, const ControllerFactory& explore,
+                                     const ControllerFactory& controller, std::span<const std::uint64_t> seeds,
+                                     unsigned threads, const Progress& progress) {
+  std::vector<Evaluation> results(seeds.size());
+  if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(std::max<std::size_t>(seeds.size(), 1)));
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex progressMutex;
+  auto work = [&] {
+    for (std::size_t i = next++; i < seeds.size(); i = next++) {
+      results[i] = evaluate(scenario, explore, controller, seeds[i]);
+      if (progress) {
+        std::lock_guard<std::mutex> lock(progressMutex);
+        progress(++done, seeds.size());
+      }
+    }
+  };
+  if (threads <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
+    for (std::thread& t : pool) t.join();
+  }
+  return results;
+}
+
+MeanEvaluation mean(std::span<const Evaluation> runs) {
+  MeanEvaluation m;
+  if (runs.empty()) return m;
+  for (const Evaluation& e : runs) {
+    m.fitness += e.fitness;
+    m.normalised += e.normalised;
+    m.lifted += e.lifted;
+    m.delivered += e.delivered;
+  }
+  const double k = static_cast<double>(runs.size());
+  m.fitness /= k;
+  m.normalised /= k;
+  m.lifted /= k;
+  m.delivered /= k;
+  return m;
+}
+
+std::string toJson(const Evaluation& e, int decimals) {
+  auto num = [decimals](double v) { return decimals < 0 ? formatShortest(v) : formatRounded(v, decimals); };
+  std::string s = "{\"seed\":" + std::to_string(e.seed) + ",\"fitness\":" + num(e.fitness) +
+                  ",\"normalised\":" + num(e.normalised) + ",\"lifted\":" + std::to_string(e.lifted) +
+                  ",\"delivered\":" + std::to_string(e.delivered) + ",\"loads\":[";
+  for (std::size_t k = 0; k < e.loads.size(); ++k) {
+    const LoadResult& l = e.loads[k];
+    if (k) s += ",";
+    s += "{\"id\":" + std::to_string(l.id) + ",\"porters\":" + std::to_string(l.porters) + ",\"f1\":" + num(l.f1) +
+         ",\"f2\":" + num(l.f2) + ",\"f3\":" + num(l.f3) + ",\"lifted\":" + (l.lifted ? "true" : "false") +
+         ",\"delivered\":" + (l.delivered ? "true" : "false") +
+         ",\"delivered_at\":" + (l.delivered ? num(l.delivered_at_s) : std::string("null")) +
+         ",\"t_cover\":" + num(l.t_cover_s) + ",\"x_initial\":" + num(l.x_initial_m) +
+         ",\"x_final\":" + num(l.x_final_m) + "}";
+  }
+  s += "]}";
+  return s;
+}
+
+}  // namespace swarmbt::sim

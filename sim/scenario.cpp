@@ -1,0 +1,318 @@
+#include "sim/scenario.h"
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <set>
+
+#include "bt/file_io.h"
+#include "sim/constants.h"
+#include "sim/load_geometry.h"
+#include "sim/number_format.h"
+
+namespace swarmbt::sim {
+
+int Scenario::exploreSteps() const { return static_cast<int>(std::lround(t_explore_s / kControlPeriod_s)); }
+int Scenario::controlSteps() const { return static_cast<int>(std::lround(t_sim_s / kControlPeriod_s)); }
+
+std::vector<bt::Vec2> defaultNestMarkers(double arena_width_m, double arena_height_m) {
+  std::vector<bt::Vec2> markers;
+  for (int k = -2; k <= 2; ++k)
+    if (std::abs(k) <= arena_height_m / 2) markers.push_back({arena_width_m / 2, static_cast<double>(k)});
+  return markers;
+}
+
+Scenario thesisScenario() {
+  Scenario s;
+  s.name = "thesis";
+  s.nest_markers = defaultNestMarkers(s.arena_width_m, s.arena_height_m);
+  for (double y : {-1.5, 0.0, 1.5}) s.loads.push_back({2, -1.5, y, 0.0});
+  return s;
+}
+
+namespace {
+
+// Where each part of a scenario came from, for diagnostics.
+struct Origins {
+  int root = 0, arena = 0, nest = 0, robots = 0, times = 0;
+  std::vector<int> markers, loads;
+};
+
+constexpr double kPlacementGap_m = 0.02;  // robots start at least 2R + gap apart
+constexpr double kAreaPerRobot_m2 = 0.15;  // the start region needs this much per robot
+constexpr int kMaxRobots = 256;
+
+class Checker {
+ public:
+  Checker(bt::Diagnostics& out, const std::string& file) : out_(out), file_(file) {}
+  void error(int line, std::string path, std::string message) {
+    out_.push_back({file_, line, std::move(path), std::move(message)});
+    ok_ = false;
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  bt::Diagnostics& out_;
+  const std::string& file_;
+  bool ok_ = true;
+};
+
+std::string indexed(const char* name, std::size_t i) { return "/Scenario/" + std::string(name) + "[" + std::to_string(i + 1) + "]"; }
+
+bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, const Origins& at) {
+  Checker c(out, file);
+  auto lineOf = [](const std::vector<int>& lines, std::size_t i) { return i < lines.size() ? lines[i] : 0; };
+  if (!(s.arena_width_m >= 1.0 && s.arena_width_m <= 100.0) || !(s.arena_height_m >= 1.0 && s.arena_height_m <= 100.0))
+    c.error(at.arena, "/Scenario/Arena", "width and height must be between 1 and 100 m, got " +
+                                               formatShortest(s.arena_width_m) + " x " + formatShortest(s.arena_height_m));
+  const Region a = s.arena();
+  if (s.nest_markers.empty()) c.error(at.nest, "/Scenario/Nest", "a scenario needs at least one nest marker");
+  for (std::size_t i = 0; i < s.nest_markers.size(); ++i) {
+    const bt::Vec2 m = s.nest_markers[i];
+    if (!(m.x >= a.xmin_m && m.x <= a.xmax_m && m.y >= a.ymin_m && m.y <= a.ymax_m))
+      c.error(lineOf(at.markers, i), "/Scenario/Nest/Marker[" + std::to_string(i + 1) + "]",
+              "marker (" + formatShortest(m.x) + ", " + formatShortest(m.y) + ") is outside the arena");
+  }
+  if (!(s.nest_radius_m > 0.0)) c.error(at.nest, "/Scenario/Nest", "radius must be positive, got " + formatShortest(s.nest_radius_m));
+
+  if (s.robots < 1 || s.robots > kMaxRobots)
+    c.error(at.robots, "/Scenario/Robots", "count must be 1.." + std::to_string(kMaxRobots) + ", got " + std::to_string(s.robots));
+  const Region& r = s.start;
+  const double margin = kRobotRadius_m;
+  if (!(r.xmin_m <= r.xmax_m && r.ymin_m <= r.ymax_m))
+    c.error(at.robots, "/Scenario/Robots", "the start region needs xmin <= xmax and ymin <= ymax");
+  else if (!(r.xmin_m >= a.xmin_m + margin && r.xmax_m <= a.xmax_m - margin && r.ymin_m >= a.ymin_m + margin &&
+             r.ymax_m <= a.ymax_m - margin))
+    c.error(at.robots, "/Scenario/Robots", "the start region must keep robot centres at least 0.125 m from the walls");
+  else if ((r.xmax_m - r.xmin_m) * (r.ymax_m - r.ymin_m) < kAreaPerRobot_m2 * s.robots)
+    c.error(at.robots, "/Scenario/Robots",
+            "the start region is too small for " + std::to_string(s.robots) + " robots (it needs " +
+                formatShortest(kAreaPerRobot_m2) + " m2 per robot)");
+
+  if (!(s.t_explore_s >= 0.0 && s.t_explore_s <= 1e5))
+    c.error(at.times, "/Scenario/Times", "explore must be between 0 and 100000 s, got " + formatShortest(s.t_explore_s));
+  if (!(s.t_sim_s >= kControlPeriod_s && s.t_sim_s <= 1e5))
+    c.error(at.times, "/Scenario/Times", "control must be between 0.1 and 100000 s, got " + formatShortest(s.t_sim_s));
+
+  if (s.loads.empty()) c.error(at.root, "/Scenario", "a scenario needs at least one <Load>");
+  std::vector<std::vector<bt::Vec2>> outlines;
+  for (std::size_t i = 0; i < s.loads.size(); ++i) {
+    const LoadSpec& l = s.loads[i];
+    const int line = lineOf(at.loads, i);
+    if (l.porters < 2 || l.porters > 4) {
+      c.error(line, indexed("Load", i), "porters must be 2, 3 or 4, got " + std::to_string(l.porters));
+      outlines.emplace_back();
+      continue;
+    }
+    const LoadGeometry g = loadGeometry(l.porters);
+    std::vector<bt::Vec2> outline;
+    bool inside = true;
+    for (const bt::Vec2& v : g.outline) {
+      const bt::Vec2 p = toGlobal(v, {l.x_m, l.y_m}, l.angle_rad);
+      outline.push_back(p);
+      inside = inside && p.x > a.xmin_m && p.x < a.xmax_m && p.y > a.ymin_m && p.y < a.ymax_m;
+    }
+    if (!inside) c.error(line, indexed("Load", i), "the load does not fit inside the arena at this pose");
+    for (std::size_t j = 0; j < outlines.size(); ++j)
+      if (!outlines[j].empty() && convexOverlap(outlines[j], outline))
+        c.error(line, indexed("Load", i), "the load overlaps load " + std::to_string(j + 1));
+    outlines.push_back(std::move(outline));
+  }
+  return c.ok();
+}
+
+// ---- reading ---------------------------------------------------------------------------
+
+class Reader {
+ public:
+  Reader(bt::Diagnostics& out, const std::string& file) : out_(out), file_(file) {}
+
+  void error(const tinyxml2::XMLElement* e, const std::string& path, std::string message) {
+    out_.push_back({file_, e ? e->GetLineNum() : 0, path, std::move(message)});
+    ok_ = false;
+  }
+  bool ok() const { return ok_; }
+
+  // Rejects attributes not in `allowed`.
+  void onlyAttributes(const tinyxml2::XMLElement* e, const std::string& path, std::initializer_list<const char*> allowed) {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+      bool known = false;
+      std::string list;
+      for (const char* name : allowed) {
+        known = known || std::string(name) == a->Name();
+        list += list.empty() ? name : std::string(", ") + name;
+      }
+      if (!known) error(e, path, "unknown attribute " + std::string(a->Name()) + " (expected " + list + ")");
+    }
+  }
+  // A real number attribute; `target` unchanged when absent (or `required` reports it).
+  void number(const tinyxml2::XMLElement* e, const std::string& path, const char* name, double& target, bool required = false) {
+    const char* text = e->Attribute(name);
+    if (!text) {
+      if (required) error(e, path, "missing attribute " + std::string(name));
+      return;
+    }
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !std::isfinite(v)) {
+      error(e, path, std::string(name) + " must be a number, got \"" + text + "\"");
+      return;
+    }
+    target = v;
+  }
+  template <class Int>
+  void integer(const tinyxml2::XMLElement* e, const std::string& path, const char* name, Int& target, bool required = false) {
+    const char* text = e->Attribute(name);
+    if (!text) {
+      if (required) error(e, path, "missing attribute " + std::string(name));
+      return;
+    }
+    char* end = nullptr;
+    const long long v = std::strtoll(text, &end, 10);
+    if (end == text || *end != '\0' || v < 0) {
+      error(e, path, std::string(name) + " must be a non-negative integer, got \"" + text + "\"");
+      return;
+    }
+    target = static_cast<Int>(v);
+  }
+
+ private:
+  bt::Diagnostics& out_;
+  const std::string& file_;
+  bool ok_ = true;
+};
+
+}  // namespace
+
+bool checkScenario(const Scenario& scenario, bt::Diagnostics& out, const std::string& file) {
+  return check(scenario, out, file, Origins{});
+}
+
+std::optional<Scenario> readScenarioText(std::string_view text, const std::string& file, bt::Diagnostics& out) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+    out.push_back({file, doc.ErrorLineNum(), "", std::string("not well-formed XML: ") + doc.ErrorStr()});
+    return std::nullopt;
+  }
+  Reader rd(out, file);
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (!root || std::string(root->Name()) != "Scenario") {
+    rd.error(root, root ? "/" + std::string(root->Name()) : "", "expected a <Scenario> root element");
+    return std::nullopt;
+  }
+  Scenario s = thesisScenario();
+  s.loads.clear();
+  Origins at;
+  at.root = root->GetLineNum();
+  rd.onlyAttributes(root, "/Scenario", {"name", "seed"});
+  if (const char* name = root->Attribute("name")) s.name = name;
+  rd.integer(root, "/Scenario", "seed", s.seed);
+
+  bool explicitMarkers = false;
+  std::map<std::string, int> seen;
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    const int count = ++seen[tag];
+    const std::string path = "/Scenario/" + tag + (tag == "Load" ? "[" + std::to_string(count) + "]" : "");
+    if (tag != "Load" && count > 1) {
+      rd.error(e, path, "<" + tag + "> may appear only once");
+      continue;
+    }
+    if (tag == "Arena") {
+      at.arena = e->GetLineNum();
+      rd.onlyAttributes(e, path, {"width", "height"});
+      rd.number(e, path, "width", s.arena_width_m);
+      rd.number(e, path, "height", s.arena_height_m);
+    } else if (tag == "Nest") {
+      at.nest = e->GetLineNum();
+      rd.onlyAttributes(e, path, {"radius"});
+      rd.number(e, path, "radius", s.nest_radius_m);
+      int k = 0;
+      for (const tinyxml2::XMLElement* m = e->FirstChildElement(); m; m = m->NextSiblingElement()) {
+        const std::string mpath = path + "/" + m->Name() + "[" + std::to_string(++k) + "]";
+        if (std::string(m->Name()) != "Marker") {
+          rd.error(m, mpath, "unknown element <" + std::string(m->Name()) + "> (expected <Marker>)");
+          continue;
+        }
+        if (!explicitMarkers) s.nest_markers.clear();
+        explicitMarkers = true;
+        rd.onlyAttributes(m, mpath, {"x", "y"});
+        bt::Vec2 p;
+        rd.number(m, mpath, "x", p.x, true);
+        rd.number(m, mpath, "y", p.y, true);
+        s.nest_markers.push_back(p);
+        at.markers.push_back(m->GetLineNum());
+      }
+    } else if (tag == "Robots") {
+      at.robots = e->GetLineNum();
+      rd.onlyAttributes(e, path, {"count", "xmin", "xmax", "ymin", "ymax"});
+      rd.integer(e, path, "count", s.robots);
+      rd.number(e, path, "xmin", s.start.xmin_m);
+      rd.number(e, path, "xmax", s.start.xmax_m);
+      rd.number(e, path, "ymin", s.start.ymin_m);
+      rd.number(e, path, "ymax", s.start.ymax_m);
+    } else if (tag == "Times") {
+      at.times = e->GetLineNum();
+      rd.onlyAttributes(e, path, {"explore", "control"});
+      rd.number(e, path, "explore", s.t_explore_s);
+      rd.number(e, path, "control", s.t_sim_s);
+    } else if (tag == "Load") {
+      rd.onlyAttributes(e, path, {"porters", "x", "y", "angle"});
+      LoadSpec l;
+      rd.integer(e, path, "porters", l.porters, true);
+      rd.number(e, path, "x", l.x_m, true);
+      rd.number(e, path, "y", l.y_m, true);
+      rd.number(e, path, "angle", l.angle_rad);
+      s.loads.push_back(l);
+      at.loads.push_back(e->GetLineNum());
+    } else {
+      rd.error(e, path, "unknown element <" + tag + "> (expected <Arena>, <Nest>, <Robots>, <Times> or <Load>)");
+    }
+  }
+  if (!explicitMarkers) s.nest_markers = defaultNestMarkers(s.arena_width_m, s.arena_height_m);
+  if (!rd.ok()) return std::nullopt;
+  if (!check(s, out, file, at)) return std::nullopt;
+  return s;
+}
+
+std::optional<Scenario> readScenarioFile(const std::string& path, bt::Diagnostics& out) {
+  std::string error;
+  const auto text = bt::readTextFile(path, &error);
+  if (!text) {
+    out.push_back({path, 0, "", "cannot read the scenario file: " + error});
+    return std::nullopt;
+  }
+  return readScenarioText(*text, path, out);
+}
+
+std::string writeScenarioText(const Scenario& s) {
+  auto n = [](double v) { return formatShortest(v); };
+  std::string name;
+  for (char c : s.name) {
+    switch (c) {
+      case '&': name += "&amp;"; break;
+      case '<': name += "&lt;"; break;
+      case '>': name += "&gt;"; break;
+      case '"': name += "&quot;"; break;
+      default: name += c;
+    }
+  }
+  std::string t = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  t += "<Scenario name=\"" + name + "\" seed=\"" + std::to_string(s.seed) + "\">\n";
+  t += "  <Arena width=\"" + n(s.arena_width_m) + "\" height=\"" + n(s.arena_height_m) + "\"/>\n";
+  t += "  <Nest radius=\"" + n(s.nest_radius_m) + "\">\n";
+  for (const bt::Vec2& m : s.nest_markers) t += "    <Marker x=\"" + n(m.x) + "\" y=\"" + n(m.y) + "\"/>\n";
+  t += "  </Nest>\n";
+  t += "  <Robots count=\"" + std::to_string(s.robots) + "\" xmin=\"" + n(s.start.xmin_m) + "\" xmax=\"" +
+       n(s.start.xmax_m) + "\" ymin=\"" + n(s.start.ymin_m) + "\" ymax=\"" + n(s.start.ymax_m) + "\"/>\n";
+  t += "  <Times explore=\"" + n(s.t_explore_s) + "\" control=\"" + n(s.t_sim_s) + "\"/>\n";
+  for (const LoadSpec& l : s.loads)
+    t += "  <Load porters=\"" + std::to_string(l.porters) + "\" x=\"" + n(l.x_m) + "\" y=\"" + n(l.y_m) +
+         "\" angle=\"" + n(l.angle_rad) + "\"/>\n";
+  t += "</Scenario>\n";
+  return t;
+}
+
+}  // namespace swarmbt::sim

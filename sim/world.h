@@ -1,0 +1,165 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "bt/tree.h"
+#include "bt/vec2.h"
+#include "sim/load_geometry.h"
+#include "sim/percept.h"
+#include "sim/rotation.h"
+#include "sim/scenario.h"
+#include "sim/stage_times.h"
+
+class b2World;
+class b2Body;
+class b2Fixture;
+class b2Joint;
+
+namespace swarmbt::sim {
+
+/// Where a robot starts: centre (m) and compass orientation θ (rad), fixed for the whole run.
+struct RobotPlacement {
+  double x_m = 0, y_m = 0, theta_rad = 0;
+};
+
+/// One robot's state after the latest stage (read-only view for tests and traces).
+struct RobotState {
+  bt::Vec2 position_m;
+  bt::Vec2 velocity_mps;
+  double theta_rad = 0;    ///< compass orientation θ (constant: the robots do not rotate)
+  double heading_rad = 0;  ///< ϕ, global direction of motion
+  bool platform_up = false;
+  int load_seen = 0;       ///< l of the latest sensing (0 with the platform up)
+  int group = 0;           ///< g
+  double pvote = 0;        ///< the tree's vote
+  bt::Vec2 vvote;          ///< the tree's vote, global frame
+  double pgoal = 0;        ///< after negotiation (eq 7.17)
+  bt::Vec2 vgoal;          ///< after negotiation (eq 7.18), global frame
+  bt::Vec2 target_mps;     ///< velocity the force controller drives towards, global frame
+  int carrying = -1;       ///< index of the load on the platform, or −1
+};
+
+enum class LoadStatus { Resting = 0, Carried = 1, Delivered = 2 };
+
+/// One load's state and its record for the fitness (SPEC §10).
+struct LoadState {
+  int id = 0;  ///< 1..k
+  LoadGeometry geometry;
+  bt::Vec2 position_m;
+  double angle_rad = 0;
+  LoadStatus status = LoadStatus::Resting;
+  std::vector<int> porters;        ///< robots carrying it
+  bool lifted = false;             ///< ever lifted (since the scoring started)
+  double delivered_at_s = -1;      ///< controller time of the delivery, or −1
+  double x_initial_m = 0;          ///< X at the start of the scoring
+  std::vector<double> cover_s;     ///< per lifting point: time with a robot under it (scored time)
+};
+
+/// The collective-transport world of one run (SPEC §7–§9): Box2D bodies for the walls, the
+/// robots and the loads; everything else (cameras, neighbours, nest, messages) computed
+/// directly. A control step runs the stages for all robots in turn:
+///   sense → control → communicate (broadcast, group ids, negotiation) → act → physics.
+/// step() does them all; they are public so that tests can script a step stage by stage.
+/// A World is single-threaded and owns no global state: one per thread is safe.
+class World {
+ public:
+  /// Robots at random non-overlapping places of the scenario's start region, with random θ
+  /// (docs/simulator.md: placement), drawn from `seed`.
+  World(const Scenario& scenario, std::uint64_t seed);
+  /// Robots at the given places (the scenario's robot count is ignored).
+  World(const Scenario& scenario, const std::vector<RobotPlacement>& robots);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// One control step with one tree per robot (a null tree votes nothing).
+  void step(std::span<bt::Tree* const> controllers);
+
+  /// Sensing: percepts of every robot, the heading, the camera's l; coverage when scoring.
+  void sense();
+  /// Fills each robot's blackboard from its percept, ticks the tree, keeps the votes.
+  void control(std::span<bt::Tree* const> controllers);
+  /// Sets a robot's vote directly (tests; instead of control): vvote in the heading frame.
+  void setVote(std::size_t robot, double pvote, bt::Vec2 vvote_heading);
+  /// Broadcast within r_comms, group ids (Table 7.3), negotiation (eq 7.17/7.18).
+  void communicate();
+  /// Platforms (lift, carry, lower, deliver) and velocity targets.
+  void act();
+  /// Three Box2D steps of 1/30 s, each after applying F = m (v_target − v)/τ to every robot.
+  void physics();
+
+  /// Starts the scored part (the controller phase): loads' X_initial, coverage and the
+  /// controller clock start now.
+  void beginScoring();
+  bool scoring() const { return scoring_; }
+  /// Controller time: seconds since beginScoring (0 before).
+  double scoredTime_s() const { return scoring_ ? static_cast<double>(steps_ - scoreStart_) / kControlRate_hz : 0.0; }
+  /// Seconds since the start of the run.
+  double time_s() const { return static_cast<double>(steps_) / kControlRate_hz; }
+  /// Control steps done.
+  long steps() const { return steps_; }
+  /// Whether every load has been delivered (nothing can change any more).
+  bool allDelivered() const;
+
+  const Scenario& scenario() const { return scenario_; }
+  std::size_t robotCount() const { return robots_.size(); }
+  const RobotState& robot(std::size_t i) const { return robots_[i].state; }
+  const Percept& percept(std::size_t i) const { return robots_[i].percept; }
+  std::size_t loadCount() const { return loads_.size(); }
+  const LoadState& load(std::size_t i) const { return loads_[i].state; }
+
+  /// Stage timing (off by default; it costs a few clock reads per step).
+  void enableTiming(bool on) { timing_ = on; }
+  const StageTimes& stageTimes() const { return times_; }
+
+ private:
+  struct Robot {
+    RobotState state;
+    Percept percept;
+    b2Body* body = nullptr;
+    b2Fixture* fixture = nullptr;
+    std::array<bt::Vec2, kProxSensors> sensorDirection{};  // unit vectors, global frame
+    std::array<bt::Vec2, 4> cameraCorner{};                // offsets of the camera square, global frame
+    Rotation toBody;                                        // global -> body frame (by −θ)
+    Rotation fromHeading;                                   // heading frame -> global (by ϕ)
+    int multiplicity = 0;                                   // m of the load seen
+    int messageLoad = 0;                                    // l of the last broadcast message
+  };
+  struct Load {
+    LoadState state;
+    b2Body* body = nullptr;
+    std::vector<b2Joint*> joints;
+    std::vector<bt::Vec2> outline;        // global frame, current pose
+    std::vector<bt::Vec2> liftingPoints;  // global frame, current pose
+    std::vector<long> coverSteps;         // per lifting point: scored steps with a robot under it
+  };
+
+  void build(const std::vector<RobotPlacement>& robots);
+  void updateLoadShape(Load& load);
+  void senseProximity(std::size_t i);
+  void senseCamera(std::size_t i);
+  void lift(std::size_t load);
+  void lower(std::size_t load);
+  bool near(std::size_t i, std::size_t j) const { return near_[i * robots_.size() + j] != 0; }
+  bool heard(std::size_t i, std::size_t j) const { return heard_[i * robots_.size() + j] != 0; }
+
+  Scenario scenario_;
+  std::unique_ptr<b2World> world_;
+  b2Body* walls_ = nullptr;
+  std::array<b2Fixture*, 4> wallFixtures_{};  // west, east, south, north
+  std::vector<Robot> robots_;
+  std::vector<Load> loads_;
+  std::vector<unsigned char> near_;   // N x N: within r_bcam = r_comms now
+  std::vector<unsigned char> heard_;  // N x N: message of the previous step received
+  std::vector<b2Fixture*> candidates_;  // scratch for the ray casts
+  long steps_ = 0;        // control steps done (physics() counts them)
+  long scoreStart_ = 0;   // steps_ when the scoring began
+  bool scoring_ = false;
+  bool timing_ = false;
+  StageTimes times_;
+};
+
+}  // namespace swarmbt::sim

@@ -1,0 +1,187 @@
+// Scenario files: the shipped examples, the built-in default, round trips and error texts.
+#include <gtest/gtest.h>
+
+#include "bt/file_io.h"
+#include "sim/load_geometry.h"
+#include "sim/scenario.h"
+
+namespace swarmbt::sim {
+namespace {
+
+const std::string kSource = SWARMBT_SOURCE_DIR;
+
+void expectSame(const Scenario& a, const Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.arena_width_m, b.arena_width_m);
+  EXPECT_EQ(a.arena_height_m, b.arena_height_m);
+  ASSERT_EQ(a.nest_markers.size(), b.nest_markers.size());
+  for (std::size_t k = 0; k < a.nest_markers.size(); ++k) EXPECT_EQ(a.nest_markers[k], b.nest_markers[k]);
+  EXPECT_EQ(a.nest_radius_m, b.nest_radius_m);
+  ASSERT_EQ(a.loads.size(), b.loads.size());
+  for (std::size_t k = 0; k < a.loads.size(); ++k) {
+    EXPECT_EQ(a.loads[k].porters, b.loads[k].porters);
+    EXPECT_EQ(a.loads[k].x_m, b.loads[k].x_m);
+    EXPECT_EQ(a.loads[k].y_m, b.loads[k].y_m);
+    EXPECT_EQ(a.loads[k].angle_rad, b.loads[k].angle_rad);
+  }
+  EXPECT_EQ(a.robots, b.robots);
+  EXPECT_EQ(a.start.xmin_m, b.start.xmin_m);
+  EXPECT_EQ(a.start.xmax_m, b.start.xmax_m);
+  EXPECT_EQ(a.start.ymin_m, b.start.ymin_m);
+  EXPECT_EQ(a.start.ymax_m, b.start.ymax_m);
+  EXPECT_EQ(a.t_explore_s, b.t_explore_s);
+  EXPECT_EQ(a.t_sim_s, b.t_sim_s);
+  EXPECT_EQ(a.seed, b.seed);
+}
+
+std::string errorsOf(const std::string& file) {
+  bt::Diagnostics d;
+  EXPECT_FALSE(readScenarioFile(kSource + "/tests/data/sim/" + file, d).has_value());
+  std::string out;
+  for (auto& x : d) {
+    x.file = file;  // independent of the checkout's path
+    out += x.format() + "\n";
+  }
+  return out;
+}
+
+TEST(Scenario, TheThesisScenario) {
+  const Scenario s = thesisScenario();
+  EXPECT_EQ(s.name, "thesis");
+  EXPECT_EQ(s.robots, 16);
+  ASSERT_EQ(s.loads.size(), 3u);
+  for (const LoadSpec& l : s.loads) {
+    EXPECT_EQ(l.porters, 2);
+    EXPECT_EQ(l.x_m, -1.5);
+  }
+  EXPECT_EQ(s.loads[0].y_m, -1.5);
+  EXPECT_EQ(s.loads[1].y_m, 0.0);
+  EXPECT_EQ(s.loads[2].y_m, 1.5);
+  ASSERT_EQ(s.nest_markers.size(), 5u);
+  EXPECT_EQ(s.nest_markers[0], (bt::Vec2{2.5, -2.0}));
+  EXPECT_EQ(s.nest_markers[4], (bt::Vec2{2.5, 2.0}));
+  EXPECT_EQ(s.exploreSteps(), 100);
+  EXPECT_EQ(s.controlSteps(), 1200);
+  bt::Diagnostics d;
+  EXPECT_TRUE(checkScenario(s, d));
+  EXPECT_TRUE(d.empty());
+}
+
+TEST(Scenario, ShippedThesisFileIsTheDefault) {
+  bt::Diagnostics d;
+  const auto s = readScenarioFile(kSource + "/examples/scenarios/thesis.xml", d);
+  ASSERT_TRUE(s) << bt::formatAll(d);
+  expectSame(*s, thesisScenario());
+}
+
+TEST(Scenario, ShippedExamplesAreValid) {
+  for (const char* name : {"mixed.xml", "one_load.xml"}) {
+    bt::Diagnostics d;
+    const auto s = readScenarioFile(kSource + "/examples/scenarios/" + name, d);
+    ASSERT_TRUE(s) << name << ": " << bt::formatAll(d);
+  }
+  bt::Diagnostics d;
+  const auto mixed = readScenarioFile(kSource + "/examples/scenarios/mixed.xml", d);
+  ASSERT_EQ(mixed->loads.size(), 2u);
+  EXPECT_EQ(mixed->loads[0].porters, 3);
+  EXPECT_EQ(mixed->loads[1].porters, 4);
+  EXPECT_EQ(mixed->nest_markers.size(), 5u);  // the default nest
+}
+
+TEST(Scenario, WriteThenReadGivesTheSameScenario) {
+  Scenario s = thesisScenario();
+  s.name = "round \"trip\" <&>";
+  s.loads = {{3, -1.0, 1.0, 0.25}, {4, -1.0, -1.1, -0.1}, {2, 0.3, 0.0, 1.5707963267948966}};
+  s.nest_markers = {{2.5, 0.5}, {0.0, 2.5}};
+  s.nest_radius_m = 0.75;
+  s.robots = 12;
+  s.start = {1.0, 2.0, -2.0, 2.0};
+  s.t_explore_s = 0.0;
+  s.t_sim_s = 30.5;
+  s.seed = 99;
+  bt::Diagnostics d;
+  const auto back = readScenarioText(writeScenarioText(s), "memory", d);
+  ASSERT_TRUE(back) << bt::formatAll(d);
+  expectSame(*back, s);
+}
+
+TEST(Scenario, ErrorsNameFileLineAndElement) {
+  EXPECT_EQ(errorsOf("bad_porters.xml"),
+            "bad_porters.xml:3: /Scenario/Load[2]: x must be a number, got \"zero\"\n");
+  EXPECT_EQ(errorsOf("unknown_parts.xml"),
+            "unknown_parts.xml:1: /Scenario: unknown attribute seeds (expected name, seed)\n"
+            "unknown_parts.xml:2: /Scenario/Arena: unknown attribute hieght (expected width, height)\n"
+            "unknown_parts.xml:3: /Scenario/Robot: unknown element <Robot> (expected <Arena>, <Nest>, <Robots>, "
+            "<Times> or <Load>)\n");
+}
+
+TEST(Scenario, GeometryErrors) {
+  bt::Diagnostics d;
+  const auto s = readScenarioText("<Scenario><Load porters=\"5\" x=\"0\" y=\"0\"/></Scenario>", "p.xml", d);
+  EXPECT_FALSE(s);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].format(), "p.xml:1: /Scenario/Load[1]: porters must be 2, 3 or 4, got 5");
+  EXPECT_EQ(errorsOf("overlapping_loads.xml"),
+            "overlapping_loads.xml:4: /Scenario/Load[2]: the load overlaps load 1\n"
+            "overlapping_loads.xml:5: /Scenario/Load[3]: the load does not fit inside the arena at this pose\n");
+  EXPECT_EQ(errorsOf("crowded.xml"),
+            "crowded.xml:2: /Scenario/Robots: the start region is too small for 40 robots (it needs 0.15 m2 per "
+            "robot)\n"
+            "crowded.xml:3: /Scenario/Times: explore must be between 0 and 100000 s, got -1\n"
+            "crowded.xml:3: /Scenario/Times: control must be between 0.1 and 100000 s, got 0\n");
+}
+
+TEST(Scenario, NotXmlOrNoFile) {
+  bt::Diagnostics d;
+  EXPECT_FALSE(readScenarioText("<Scenario>", "x.xml", d));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].file, "x.xml");
+  EXPECT_EQ(d[0].line, 1);
+  d.clear();
+  EXPECT_FALSE(readScenarioText("<World/>", "w.xml", d));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].format(), "w.xml:1: /World: expected a <Scenario> root element");
+  d.clear();
+  EXPECT_FALSE(readScenarioFile("/nonexistent/scenario.xml", d));
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].file, "/nonexistent/scenario.xml");
+}
+
+TEST(LoadGeometry, MassesSpacingAndShapes) {
+  for (int n = 2; n <= 4; ++n) {
+    const LoadGeometry g = loadGeometry(n);
+    EXPECT_EQ(g.porters, n);
+    EXPECT_NEAR(g.mass_kg, 2.0 * n - 1.0, 1e-12);
+    // Shoelace area of the outline, times σ = 9 kg/m².
+    double area = 0;
+    for (std::size_t k = 0; k < g.outline.size(); ++k) {
+      const bt::Vec2 a = g.outline[k], b = g.outline[(k + 1) % g.outline.size()];
+      area += (a.x * b.y - b.x * a.y) / 2;
+    }
+    EXPECT_NEAR(area * 9.0, 2.0 * n - 1.0, 1e-12) << n;
+    ASSERT_EQ(g.lifting_points.size(), static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      const bt::Vec2 d = g.lifting_points[k] - g.lifting_points[(k + 1) % n];
+      if (n > 2 || k == 0) {
+        EXPECT_NEAR(d.length(), 0.65, 1e-12) << n << " " << k;
+      }
+    }
+    // A robot (R = 0.125 m) centred under any lifting point is under the load... almost:
+    // every point is at least 0.11 m inside the outline.
+    for (const bt::Vec2& p : g.lifting_points)
+      for (std::size_t k = 0; k < g.outline.size(); ++k) {
+        const bt::Vec2 a = g.outline[k], b = g.outline[(k + 1) % g.outline.size()];
+        const bt::Vec2 e = b - a;
+        const double inside = (e.x * (p.y - a.y) - e.y * (p.x - a.x)) / e.length();
+        EXPECT_GT(inside, 0.11) << n;
+      }
+  }
+  const LoadGeometry two = loadGeometry(2);
+  EXPECT_EQ(two.lifting_points[0], (bt::Vec2{0.0, -0.325}));
+  EXPECT_EQ(two.lifting_points[1], (bt::Vec2{0.0, 0.325}));
+  EXPECT_NEAR(two.outline[2].y, 0.45, 1e-15);
+  EXPECT_NEAR(two.outline[2].x, 1.0 / 3.0 / 0.9 / 2, 1e-15);
+}
+
+}  // namespace
+}  // namespace swarmbt::sim
