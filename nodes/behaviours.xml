@@ -87,7 +87,7 @@
   </BehaviorTree>
   <BehaviorTree ID="Item" kind="Condition" arg0="fx53: b of FixedProbability" description="If a load is seen (|vlift| &lt; 1), SUCCESS with a fixed probability">
     <ReactiveSequence>
-      <Mulav arg0="{vscr}" arg1="{vzero}" arg2="0.099" arg3="{vlift}"/>
+      <Mulav arg0="{vscr}" arg1="{vzero}" arg2="0.100" arg3="{vlift}"/>
       <Ifsect arg0="{vscr}" arg1="0" arg2="0"/>
       <FixedProbability arg0="$arg0"/>
     </ReactiveSequence>

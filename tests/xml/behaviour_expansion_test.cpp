@@ -110,7 +110,7 @@ const ExpansionCase kCases[] = {
 )"},
     {R"(<Item arg0="8"/>)",
      R"(<ReactiveSequence>
-  <Mulav arg0="{vscr}" arg1="{vzero}" arg2="0.099" arg3="{vlift}"/>
+  <Mulav arg0="{vscr}" arg1="{vzero}" arg2="0.100" arg3="{vlift}"/>
   <Ifsect arg0="{vscr}" arg1="0" arg2="0"/>
   <Ifprob arg0="{szero}" arg1="-0.250" arg2="8.000"/>
 </ReactiveSequence>

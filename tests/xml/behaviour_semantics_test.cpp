@@ -291,11 +291,14 @@ TEST(BehaviourSemanticsTest, ItemSucceedsWhenALoadIsSeen) {
   ASSERT_TRUE(r.tree);
   r.vec(kVlift) = polar(0.9, 0.4);
   EXPECT_NEAR(r.successRate(kDraws), beta(8), tolerance(beta(8), kDraws));
-  expectVec(r.vec(kVscr), 0.099 * polar(0.9, 0.4));
-  r.vec(kVlift) = polar(1.2, 0.4);  // 0.099 * 1.2 >= 0.1: not seen
+  expectVec(r.vec(kVscr), 0.1 * polar(0.9, 0.4));
+  r.vec(kVlift) = polar(1.2, 0.4);  // 0.1 * 1.2 >= 0.1: not seen
   EXPECT_EQ(r.successRate(1000), 0.0);
-  // Not asserted: |vlift| = 1 exactly, what a robot that sees no load reads (SPEC §4). The body
-  // of SPEC §6 (0.099) makes Item succeed there, the thesis' "|vlift| < 1.0" makes it fail.
+  // |vlift| = 1 exactly is what a robot that sees no load reads (SPEC §4): Item fails there, as
+  // the thesis' "|vlift| < 1.0" says. (SPEC §6's factor 0.099 would make it succeed; the shipped
+  // library uses 0.100, see README "Decisions".)
+  r.vec(kVlift) = polar(1.0, 0.0);
+  EXPECT_EQ(r.successRate(1000), 0.0);
 }
 
 TEST(BehaviourSemanticsTest, PorterNeedsAnotherPorterAndNoLiftingPoint) {
