@@ -1,0 +1,351 @@
+#include "gp/run.h"
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+
+#include "bt/file_io.h"
+#include "bt/random.h"
+#include "gp/frame.h"
+#include "gp/generation.h"
+#include "xml/writer.h"
+#include "xml/xml_errors.h"
+
+namespace swarmbt::gp {
+namespace {
+
+namespace fs = std::filesystem;
+using tinyxml2::XMLElement;
+
+/// Shortest text that reads back as exactly the same double.
+std::string exact(double v) {
+  char buf[64];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
+}
+
+std::string fixed(double v, int decimals) {
+  if (v == 0.0) v = 0.0;  // no "-0.000000"
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string general(double v) {
+  if (v == 0.0) v = 0.0;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string escape(std::string_view s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+bool readDouble(const XMLElement& e, const char* name, double& into) {
+  const char* t = e.Attribute(name);
+  if (!t) return false;
+  const auto [end, ec] = std::from_chars(t, t + std::strlen(t), into);
+  return ec == std::errc() && *end == '\0';
+}
+template <class Int>
+bool readInt(const XMLElement& e, const char* name, Int& into) {
+  const char* t = e.Attribute(name);
+  if (!t) return false;
+  const auto [end, ec] = std::from_chars(t, t + std::strlen(t), into);
+  return ec == std::errc() && *end == '\0';
+}
+
+std::string individualXml(const Individual& ind, int index, const xml::BehaviourLibrary& library, bool exactNumbers,
+                          const std::string& extra = {}) {
+  auto num = [&](double v) { return exactNumbers ? exact(v) : fixed(v, 6); };
+  std::string s = "  <individual index=\"" + std::to_string(index) + "\" origin=\"" + escape(ind.origin) +
+                  "\" fitness=\"" + num(ind.fitness) + "\" normalised=\"" + num(ind.normalised) + "\"" + extra +
+                  " size=\"" + std::to_string(ind.size) + "\" depth=\"" + std::to_string(ind.depth) + "\">\n";
+  s += ind.genome.text(library, 2);
+  s += "  </individual>\n";
+  return s;
+}
+
+std::optional<Individual> readIndividual(const XMLElement& e, std::string* error) {
+  Individual ind;
+  if (const char* o = e.Attribute("origin")) ind.origin = o;
+  const XMLElement* top = e.FirstChildElement();
+  if (!readDouble(e, "fitness", ind.fitness) || !readDouble(e, "normalised", ind.normalised) || !top ||
+      top->NextSiblingElement()) {
+    *error = "line " + std::to_string(e.GetLineNum()) + ": a malformed <" + e.Name() + ">";
+    return std::nullopt;
+  }
+  ind.genome = Genome(*top);
+  ind.size = ind.genome.size();
+  ind.depth = ind.genome.depth();
+  return ind;
+}
+
+std::string stateXml(const RunState& st, const xml::BehaviourLibrary& library) {
+  std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  s += "<!-- swarmbt evolve: what --resume continues from (written after every generation) -->\n";
+  s += "<evolution_state version=\"1\" generation=\"" + std::to_string(st.generation) + "\" seed=\"" +
+       std::to_string(st.seed) + "\" evaluations=\"" + std::to_string(st.evaluations) + "\" seconds=\"" +
+       exact(st.seconds) + "\">\n";
+  for (const auto& row : st.csv_rows) s += "  <row>" + escape(row) + "</row>\n";
+  if (st.best) {
+    std::string b = individualXml(*st.best, st.best_index, library, true,
+                                  " generation=\"" + std::to_string(st.best_generation) + "\"");
+    b.replace(b.find("<individual"), 11, "<best");
+    b.replace(b.rfind("</individual>"), 13, "</best>");
+    s += b;
+  }
+  for (std::size_t i = 0; i < st.population.size(); ++i)
+    s += individualXml(st.population[i], static_cast<int>(i), library, true);
+  s += "</evolution_state>\n";
+  return s;
+}
+
+std::string populationXml(const std::vector<Individual>& pop, int generation, double c,
+                          const std::vector<std::uint64_t>& seeds, const xml::BehaviourLibrary& library) {
+  std::string seedText;
+  for (auto s : seeds) seedText += (seedText.empty() ? "" : " ") + std::to_string(s);
+  std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  s += "<!-- swarmbt evolve: the genomes of one generation (the evolved part, without the frame), with their mean "
+       "fitness over the generation's evaluation seeds; adjusted = fitness - parsimony_c * size -->\n";
+  s += "<population generation=\"" + std::to_string(generation) + "\" parsimony_c=\"" + general(c) +
+       "\" seeds=\"" + seedText + "\">\n";
+  for (std::size_t i = 0; i < pop.size(); ++i)
+    s += individualXml(pop[i], static_cast<int>(i), library, false,
+                       " adjusted=\"" + fixed(pop[i].fitness - c * pop[i].size, 6) + "\"");
+  s += "</population>\n";
+  return s;
+}
+
+std::string bestXml(const RunState& st, int evals, const xml::BehaviourLibrary& library) {
+  xml::TreeDocument doc = framedDocument(st.best->genome, "best.xml");
+  const std::string note = " swarmbt evolve: the best controller so far: generation " +
+                           std::to_string(st.best_generation) + ", individual " + std::to_string(st.best_index) +
+                           ", mean fitness " + fixed(st.best->fitness, 6) + " (normalised " +
+                           fixed(st.best->normalised, 6) + ") over " + std::to_string(evals) + " evaluations, " +
+                           std::to_string(st.best->size) + (st.best->size == 1 ? " node" : " nodes") +
+                           " without the frame ";
+  doc.dom().InsertFirstChild(doc.dom().NewComment(note.c_str()));
+  return xml::writeCanonical(doc, library);
+}
+
+std::string csvText(const std::vector<std::string>& rows) {
+  std::string s = std::string(kGenerationsCsvHeader) + "\n";
+  for (const auto& r : rows) s += r + "\n";
+  return s;
+}
+
+/// Removes temporary files an interrupted atomic write left behind ("NAME.tmp.PID").
+void removeStaleTemporaries(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() &&
+        (name.find(".xml.tmp.") != std::string::npos || name.find(".csv.tmp.") != std::string::npos))
+      fs::remove(entry.path(), ec);
+  }
+}
+
+}  // namespace
+
+std::string csvRow(const GenerationSummary& s) {
+  return std::to_string(s.generation) + "," + fixed(s.best_fitness, 6) + "," + fixed(s.best_normalised, 6) + "," +
+         fixed(s.mean_fitness, 6) + "," + fixed(s.mean_normalised, 6) + "," + std::to_string(s.best_size) + "," +
+         fixed(s.mean_size, 3) + "," + general(s.parsimony_c) + "," + std::to_string(s.evaluations) + "," +
+         fixed(s.seconds, 3);
+}
+
+std::string populationFileName(int generation) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "population/gen-%04d.xml", generation);
+  return buf;
+}
+
+bool runExists(const std::string& dir) {
+  std::error_code ec;
+  return fs::exists(fs::path(dir) / "config.xml", ec) || fs::exists(fs::path(dir) / "state.xml", ec);
+}
+
+std::optional<RunState> readRunState(const std::string& dir, const xml::BehaviourLibrary&, std::string* error) {
+  const std::string path = (fs::path(dir) / "state.xml").string();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    error->clear();
+    return std::nullopt;
+  }
+  std::string why;
+  const auto text = bt::readTextFile(path, &why);
+  if (!text) {
+    *error = path + ": " + why;
+    return std::nullopt;
+  }
+  tinyxml2::XMLDocument doc(true, tinyxml2::COLLAPSE_WHITESPACE);
+  if (doc.Parse(text->data(), text->size()) != tinyxml2::XML_SUCCESS) {
+    *error = path + ":" + std::to_string(doc.ErrorLineNum()) + ": " + xml::describeXmlError(doc);
+    return std::nullopt;
+  }
+  const XMLElement* root = doc.RootElement();
+  RunState st;
+  auto bad = [&](const std::string& what) {
+    *error = path + ": " + what;
+    return std::nullopt;
+  };
+  if (!root || std::strcmp(root->Name(), "evolution_state") != 0) return bad("not an <evolution_state> file");
+  if (!readInt(*root, "generation", st.generation) || !readInt(*root, "seed", st.seed) ||
+      !readInt(*root, "evaluations", st.evaluations) || !readDouble(*root, "seconds", st.seconds))
+    return bad("malformed <evolution_state> attributes");
+  for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string name = e->Name();
+    if (name == "row") {
+      st.csv_rows.emplace_back(e->GetText() ? e->GetText() : "");
+    } else if (name == "best" || name == "individual") {
+      std::string why2;
+      auto ind = readIndividual(*e, &why2);
+      if (!ind) return bad(why2);
+      if (name == "best") {
+        if (!readInt(*e, "generation", st.best_generation) || !readInt(*e, "index", st.best_index))
+          return bad("malformed <best>");
+        st.best = std::move(*ind);
+      } else {
+        st.population.push_back(std::move(*ind));
+      }
+    } else {
+      return bad("unexpected element <" + name + ">");
+    }
+  }
+  if (static_cast<int>(st.csv_rows.size()) != st.generation + 1) return bad("the rows do not match the generation");
+  return st;
+}
+
+RunOutcome runEvolution(const RunSettings& s) {
+  RunOutcome outcome;
+  const GpConfig& config = s.config;
+  const PrimitiveSet& set = *s.primitives;
+  const xml::BehaviourLibrary& library = set.library();
+  const fs::path dir(s.out_dir);
+  auto fail = [&](std::string why) {
+    outcome.ok = false;
+    outcome.error = std::move(why);
+    return outcome;
+  };
+  auto write = [&](const std::string& relative, const std::string& text) {
+    std::string why;
+    if (!bt::writeFileAtomic((dir / relative).string(), text, &why))
+      throw std::runtime_error("cannot write " + (dir / relative).string() + ": " + why);
+  };
+
+  try {
+    std::error_code ec;
+    fs::create_directories(dir / "population", ec);
+    if (ec) return fail("cannot create " + (dir / "population").string() + ": " + ec.message());
+
+    RunState st;
+    st.seed = config.seed;
+    if (s.resume) {
+      std::string why;
+      if (auto saved = readRunState(s.out_dir, library, &why)) {
+        st = std::move(*saved);
+      } else if (!why.empty()) {
+        return fail(why);
+      }
+      if (st.seed != config.seed)
+        return fail("state.xml belongs to a run with seed " + std::to_string(st.seed) + ", not " +
+                    std::to_string(config.seed));
+      if (st.generation >= 0 && static_cast<int>(st.population.size()) != config.population)
+        return fail("state.xml holds " + std::to_string(st.population.size()) +
+                    " individuals, the configuration asks for " + std::to_string(config.population));
+      if (st.generation + 1 > config.generations)
+        return fail("the run already has " + std::to_string(st.generation + 1) +
+                    " generations; --generations must be at least that");
+      removeStaleTemporaries(dir);
+      removeStaleTemporaries(dir / "population");
+    } else if (runExists(s.out_dir)) {
+      return fail(s.out_dir + " already holds a run; continue it with --resume or choose another --out");
+    }
+
+    write("config.xml", writeConfigText(config, library));
+    // Files of a generation that was interrupted before its state was saved are rewritten
+    // below with the same content; the table and best.xml go back to the saved state now.
+    write("generations.csv", csvText(st.csv_rows));
+    if (st.best) write("best.xml", bestXml(st, config.evals, library));
+
+    outcome.first_generation = st.generation + 1;
+    outcome.last_generation = st.generation;
+    const auto start = std::chrono::steady_clock::now();
+    const double seconds_before = st.seconds;
+    std::vector<Individual> population = std::move(st.population);
+    for (int g = st.generation + 1; g < config.generations; ++g) {
+      if (g == 0) {
+        bt::Rng rng(initialisationSeed(config.seed));
+        population = initialPopulation(config, set, rng);
+      } else {
+        bt::Rng rng(breedingSeed(config.seed, g));
+        population = nextGeneration(population, config, set, rng);
+      }
+      const std::vector<std::uint64_t> seeds = evaluationSeeds(config.seed, g, config.evals);
+      st.evaluations += evaluatePopulation(population, s.fitness, seeds, config.threads, library);
+
+      GenerationSummary sum;
+      sum.generation = g;
+      std::size_t best = 0;
+      for (std::size_t i = 0; i < population.size(); ++i) {
+        const Individual& ind = population[i];
+        if (ind.fitness > population[best].fitness) best = i;
+        sum.mean_fitness += ind.fitness;
+        sum.mean_normalised += ind.normalised;
+        sum.mean_size += ind.size;
+      }
+      const double n = static_cast<double>(population.size());
+      sum.mean_fitness /= n;
+      sum.mean_normalised /= n;
+      sum.mean_size /= n;
+      sum.best_fitness = population[best].fitness;
+      sum.best_normalised = population[best].normalised;
+      sum.best_size = population[best].size;
+      sum.parsimony_c = parsimonyOf(population);
+      sum.evaluations = st.evaluations;
+      sum.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+      const bool improved = !st.best || population[best].fitness > st.best->fitness;
+      if (improved) {
+        st.best = population[best];
+        st.best_generation = g;
+        st.best_index = static_cast<int>(best);
+      }
+      st.csv_rows.push_back(csvRow(sum));
+      st.seconds = sum.seconds;
+
+      // The order makes every kill point safe: state.xml, written last, says which generation
+      // is complete; everything before it is rewritten identically on resume.
+      write(populationFileName(g), populationXml(population, g, sum.parsimony_c, seeds, library));
+      if (improved) write("best.xml", bestXml(st, config.evals, library));
+      write("generations.csv", csvText(st.csv_rows));
+      st.generation = g;
+      st.population = population;
+      write("state.xml", stateXml(st, library));
+      st.population.clear();
+      outcome.last_generation = g;
+      if (s.on_generation && !s.on_generation(sum)) break;
+    }
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  outcome.ok = true;
+  return outcome;
+}
+
+}  // namespace swarmbt::gp

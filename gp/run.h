@@ -1,0 +1,86 @@
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gp/config.h"
+#include "gp/evaluation.h"
+#include "gp/primitive_set.h"
+
+namespace swarmbt::gp {
+
+/// One row of generations.csv.
+struct GenerationSummary {
+  int generation = 0;
+  double best_fitness = 0;     ///< the highest mean F of the generation
+  double best_normalised = 0;  ///< that individual's normalised F
+  double mean_fitness = 0;
+  double mean_normalised = 0;
+  int best_size = 0;           ///< that individual's node count
+  double mean_size = 0;
+  double parsimony_c = 0;      ///< c of this generation (guides the breeding of the next one)
+  std::uint64_t evaluations = 0;  ///< fitness calls of the run so far (simulations)
+  double seconds = 0;          ///< wall time of the run so far, over all sessions
+};
+
+/// The header line of generations.csv (without the newline).
+inline constexpr const char* kGenerationsCsvHeader =
+    "generation,best_fitness,best_normalised,mean_fitness,mean_normalised,best_size,mean_size,parsimony_c,"
+    "evaluations,seconds";
+/// One data line of generations.csv (without the newline).
+std::string csvRow(const GenerationSummary& summary);
+
+/// What the output folder's state.xml holds: everything needed to continue after the last
+/// completed generation, and nothing that depends on the number of threads.
+struct RunState {
+  int generation = -1;             ///< last completed generation; -1 before generation 0
+  std::uint64_t seed = 0;          ///< the master seed it belongs to
+  std::uint64_t evaluations = 0;
+  double seconds = 0;
+  std::vector<Individual> population;  ///< generation `generation`, evaluated
+  std::optional<Individual> best;      ///< the best individual so far (highest mean F)
+  int best_generation = -1;
+  int best_index = -1;
+  std::vector<std::string> csv_rows;   ///< generations.csv lines 0..generation
+};
+
+/// Reads DIR/state.xml; nullopt when there is none; an error message when it is unreadable.
+std::optional<RunState> readRunState(const std::string& dir, const xml::BehaviourLibrary& library,
+                                     std::string* error);
+
+/// Whether DIR already holds a run (a config.xml or a state.xml).
+bool runExists(const std::string& dir);
+
+/// File names inside the output folder.
+std::string populationFileName(int generation);  ///< "population/gen-0012.xml"
+
+struct RunSettings {
+  GpConfig config;                       ///< written to DIR/config.xml as it is
+  const PrimitiveSet* primitives = nullptr;
+  FitnessFunction fitness;
+  std::string out_dir;
+  bool resume = false;                   ///< continue DIR's run from its state.xml
+  /// Called after every generation, once its files are written; false stops the run there
+  /// (it can be resumed later).
+  std::function<bool(const GenerationSummary&)> on_generation;
+};
+
+struct RunOutcome {
+  bool ok = false;
+  std::string error;             ///< why not, one line
+  int first_generation = 0;      ///< the first generation this session computed
+  int last_generation = -1;      ///< the last completed generation
+};
+
+/// Runs (or continues) an evolution into the output folder, generation by generation (thesis
+/// §9): create or breed, evaluate on the generation's seeds, then write
+/// population/gen-NNNN.xml, best.xml (when the best improved), generations.csv and last
+/// state.xml, each atomically. state.xml is the commit point: a run killed at any moment
+/// resumes from the last state.xml, redoing at most one generation, and gives exactly the
+/// files of an uninterrupted run (the seconds column aside). Without `resume`, a folder that
+/// already holds a run is an error.
+RunOutcome runEvolution(const RunSettings& settings);
+
+}  // namespace swarmbt::gp

@@ -1,0 +1,215 @@
+// `swarmbt evolve` end to end with the real simulator on a tiny scenario
+// (tests/data/gp/tiny.xml): the output folder, flags over the configuration file, errors, and
+// kill -9 at arbitrary moments followed by --resume giving exactly the uninterrupted run.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <thread>
+
+#include "gp/frame.h"
+#include "gp_fixture.h"
+#include "xml/builder.h"
+#include "xml/tree_document.h"
+
+extern char** environ;
+
+namespace swarmbt {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::freshDir;
+using test_support::readFile;
+
+const std::string kExe = SWARMBT_EXE;
+const std::string kData = std::string(SWARMBT_SOURCE_DIR) + "/tests/data/gp";
+
+struct Result {
+  int status;
+  std::string err;
+};
+
+Result evolve(const std::string& args) {
+  // A file of its own per call: ctest runs the tests of this program in parallel.
+  static int calls = 0;
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path err = fs::path(::testing::TempDir()) /
+                       ("swarmbt_gp_" + test + "_" + std::to_string(++calls) + "_stderr.txt");
+  const std::string command = kExe + " evolve " + args + " >/dev/null 2>" + err.string();
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readFile(err)};
+}
+
+pid_t spawnEvolve(const std::vector<std::string>& args) {
+  std::vector<std::string> all{kExe, "evolve"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, kExe.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+std::string csvWithoutSeconds(const fs::path& dir) {
+  return std::regex_replace(readFile(dir / "generations.csv"), std::regex(",[0-9.]+\n"), ",\n");
+}
+
+bool complete(const fs::path& dir, int generations) {
+  return readFile(dir / "state.xml").find("generation=\"" + std::to_string(generations - 1) + "\"") != std::string::npos;
+}
+
+void expectSameRun(const fs::path& a, const fs::path& b, int generations) {
+  EXPECT_EQ(csvWithoutSeconds(a), csvWithoutSeconds(b));
+  EXPECT_EQ(readFile(a / "best.xml"), readFile(b / "best.xml"));
+  for (int g = 0; g < generations; ++g) {
+    char name[64];
+    std::snprintf(name, sizeof name, "population/gen-%04d.xml", g);
+    EXPECT_EQ(readFile(a / name), readFile(b / name)) << name;
+  }
+}
+
+TEST(EvolveCommandTest, WritesACompleteRunFolder) {
+  const fs::path dir = freshDir("cli_run");
+  const Result r = evolve("--config " + kData + "/tiny.xml --out " + dir.string() + " --generations 4 --threads 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  // One progress line per generation, with best and mean fitness and the time left.
+  EXPECT_NE(r.err.find("evolve: generation 0 (1/4)  best "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("evolve: generation 3 (4/4)  best "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" left\n"), std::string::npos) << r.err;
+  for (const char* f : {"config.xml", "scenario.xml", "generations.csv", "best.xml", "state.xml",
+                        "population/gen-0000.xml", "population/gen-0003.xml"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_FALSE(fs::exists(dir / "population/gen-0004.xml"));
+  // The effective configuration: flags over the file, the scenario copied into the folder.
+  const std::string config = readFile(dir / "config.xml");
+  EXPECT_NE(config.find("<run generations=\"4\" population=\"8\" evals=\"2\" threads=\"1\" seed=\"3\"/>"),
+            std::string::npos)
+      << config;
+  EXPECT_NE(config.find("<scenario file=\"scenario.xml\" t_sim=\"12.000\" t_explore=\"1.000\"/>"), std::string::npos)
+      << config;
+  EXPECT_NE(readFile(dir / "scenario.xml").find("<Times explore=\"1\" control=\"12\"/>"), std::string::npos);
+  // best.xml is a framed controller `check` accepts as it is.
+  const fs::path out = dir / "check_output.txt";
+  const std::string check = kExe + " check " + (dir / "best.xml").string() + " >" + out.string() + " 2>&1";
+  EXPECT_EQ(std::system(check.c_str()), 0) << readFile(out);
+  bt::Diagnostics problems;
+  const auto best = xml::readTreeFile((dir / "best.xml").string(), test_support::library(), problems);
+  ASSERT_TRUE(best) << bt::formatAll(problems);
+  EXPECT_NE(gp::evolvedPart(*best->mainBody()), nullptr);
+  const std::string csv = readFile(dir / "generations.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // the header and generations 0..3
+}
+
+TEST(EvolveCommandTest, KilledAtAnyMomentAndResumedGivesTheUninterruptedRun) {
+  const int generations = 12;
+  const fs::path straight = freshDir("cli_straight"), killed = freshDir("cli_killed");
+  ASSERT_EQ(evolve("--config " + kData + "/tiny.xml --out " + straight.string()).status, 0);
+  // Start, then kill -9 after a growing delay and resume, again and again (with changing
+  // thread counts), until the run is complete.
+  pid_t pid = spawnEvolve({"--config", kData + "/tiny.xml", "--out", killed.string(), "--threads", "1"});
+  ASSERT_GT(pid, 0);
+  int kills = 0;
+  for (int attempt = 0; attempt < 150 && !complete(killed, generations); ++attempt) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5 + (attempt * 7) % 60));
+    if (::kill(pid, SIGKILL) == 0) ++kills;
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (complete(killed, generations)) break;
+    // The same command with --resume added: it starts the run if the kill came before it began.
+    pid = spawnEvolve({"--config", kData + "/tiny.xml", "--out", killed.string(), "--resume", "--threads",
+                       attempt % 2 ? "1" : "2"});
+    ASSERT_GT(pid, 0);
+  }
+  if (!complete(killed, generations)) {  // a very slow machine: finish without interruptions
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, nullptr, 0);
+    ASSERT_EQ(evolve("--config " + kData + "/tiny.xml --out " + killed.string() + " --resume").status, 0);
+  }
+  EXPECT_GT(kills, 0);
+  RecordProperty("kills", kills);
+  expectSameRun(straight, killed, generations);
+}
+
+TEST(EvolveCommandTest, ResumeExtendsARunAndRefusesChangedParameters) {
+  const fs::path straight = freshDir("cli_long"), extended = freshDir("cli_extended");
+  ASSERT_EQ(evolve("--config " + kData + "/tiny.xml --out " + straight.string() + " --generations 6").status, 0);
+  ASSERT_EQ(evolve("--config " + kData + "/tiny.xml --out " + extended.string() + " --generations 3").status, 0);
+  const Result r = evolve("--out " + extended.string() + " --resume --generations 6 --threads 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("resuming"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("evolve: generation 2 "), std::string::npos) << r.err;  // not redone
+  EXPECT_NE(r.err.find("evolve: generation 3 (4/6)"), std::string::npos) << r.err;
+  expectSameRun(straight, extended, 6);
+
+  const Result changed = evolve("--out " + extended.string() + " --resume --population 9");
+  EXPECT_EQ(changed.status, 1);
+  EXPECT_EQ(changed.err, "swarmbt evolve: the run in " + extended.string() +
+                             " was made with other options: they give <run generations=\"6\" population=\"9\" "
+                             "evals=\"4\" threads=\"1\" seed=\"1\"/> where " +
+                             (extended / "config.xml").string() +
+                             " has <run generations=\"6\" population=\"8\" evals=\"2\" threads=\"1\" seed=\"3\"/>; "
+                             "resume with the options that started it, or with --out and --resume alone\n");
+  const Result sameOptions =
+      evolve("--config " + kData + "/tiny.xml --out " + extended.string() + " --resume --generations 7");
+  EXPECT_EQ(sameOptions.status, 0) << sameOptions.err;
+  EXPECT_NE(sameOptions.err.find("evolve: generation 6 (7/7)"), std::string::npos) << sameOptions.err;
+  const Result done = evolve("--out " + extended.string() + " --resume");
+  EXPECT_EQ(done.status, 0) << done.err;
+  EXPECT_NE(done.err.find("is complete (7 generations)"), std::string::npos) << done.err;
+}
+
+TEST(EvolveCommandTest, StartsFromASeedTree) {
+  const fs::path dir = freshDir("cli_seed");
+  const Result r = evolve("--config " + kData + "/tiny.xml --seed-tree " + std::string(SWARMBT_SOURCE_DIR) +
+                          "/examples/gp/seed.xml --out " + dir.string() + " --generations 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("from a seed tree"), std::string::npos) << r.err;
+  const std::string pop = readFile(dir / "population/gen-0000.xml");
+  EXPECT_NE(pop.find("<individual index=\"0\" origin=\"seed\""), std::string::npos);
+  EXPECT_NE(pop.find("<individual index=\"7\" origin=\"variant\""), std::string::npos);
+  EXPECT_EQ(pop.find("<Avoidance/>"), std::string::npos);  // the frame was removed
+  // The seed is embedded in config.xml, so the folder alone can be resumed.
+  EXPECT_NE(readFile(dir / "config.xml").find("<seed_tree>\n    <ReactiveFallback>\n      <ReactiveSequence>\n"
+                                               "        <Porter arg0=\"15.875\"/>"),
+            std::string::npos);
+}
+
+TEST(EvolveCommandTest, ErrorsAreOneLineWithExitStatusOne) {
+  const fs::path dir = freshDir("cli_errors");
+  Result r = evolve("--config " + kData + "/tiny.xml --out " + (dir / "fresh").string() + " --generations 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = evolve("--config " + kData + "/tiny.xml --out " + (dir / "fresh").string() + " --generations 1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "swarmbt evolve: " + (dir / "fresh").string() +
+                       " already holds a run; continue it with --resume or choose another --out\n");
+  const fs::path bad = dir / "bad.xml";
+  test_support::writeFile(bad, "<evolution>\n  <run population=\"zero\"/>\n</evolution>\n");
+  r = evolve("--config " + bad.string() + " --out " + (dir / "run").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, bad.string() + ":2: /evolution/run: population must be an integer in 1..1000000, got \"zero\"\n");
+  const fs::path deep = dir / "deep.xml";
+  test_support::writeFile(deep, "<BehaviorTree><Inverter><Inverter><Stop/></Inverter></Inverter></BehaviorTree>");
+  test_support::writeFile(dir / "shallow.xml", "<evolution><depth init_min=\"0\" init_max=\"1\" max=\"1\"/></evolution>");
+  r = evolve("--config " + (dir / "shallow.xml").string() + " --seed-tree " + deep.string() + " --out " +
+             (dir / "run2").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, deep.string() + ": the seed tree has depth 2 (without the frame), more than the maximum depth 1\n");
+  EXPECT_NE(evolve("--generations 3").status, 0);  // --out is required (CLI11)
+}
+
+}  // namespace
+}  // namespace swarmbt

@@ -1,0 +1,83 @@
+#pragma once
+// Shared helpers of the GP tests: the shipped library, the thesis primitive set, a stub
+// fitness that needs no physics, and file helpers for the run-folder tests.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <tinyxml2.h>
+
+#include "bt/random.h"
+#include "gp/config.h"
+#include "gp/evaluation.h"
+#include "gp/primitive_set.h"
+#include "xml/behaviour_library.h"
+
+namespace swarmbt::test_support {
+
+inline const xml::BehaviourLibrary& library() {
+  static const xml::BehaviourLibrary lib = xml::BehaviourLibrary::shipped();
+  return lib;
+}
+
+inline const gp::PrimitiveSet& thesisSet() {
+  static const gp::PrimitiveSet set = [] {
+    bt::Diagnostics out;
+    auto s = gp::PrimitiveSet::make(gp::thesisConfig().primitives, library(), out);
+    if (!s) throw std::runtime_error(bt::formatAll(out));
+    return *s;
+  }();
+  return set;
+}
+
+inline int countElements(const tinyxml2::XMLElement& e, const char* name) {
+  int n = std::strcmp(e.Name(), name) == 0 ? 1 : 0;
+  for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) n += countElements(*c, name);
+  return n;
+}
+inline int countAll(const tinyxml2::XMLElement& e) {
+  int n = 1;
+  for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) n += countAll(*c);
+  return n;
+}
+
+/// A deterministic fitness of the controller's exact XML and the seed: rewards some behaviours,
+/// punishes size a little, plus seeded noise. Thread-safe (no shared state).
+inline gp::FitnessResult stubFitness(const tinyxml2::XMLElement& controller, std::uint64_t seed) {
+  tinyxml2::XMLPrinter printer(nullptr, true);
+  controller.Accept(&printer);
+  const std::string text = printer.CStr();
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  bt::Rng rng(h ^ seed);
+  const double f = 0.4 * countElements(controller, "Position") + 0.3 * countElements(controller, "Home") +
+                   0.2 * countElements(controller, "Attraction") - 0.02 * countAll(controller) + 0.5 * rng.uniform();
+  return {f, (f + 3.0) / 9.0};
+}
+
+inline std::string readFile(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void writeFile(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+
+/// A fresh empty folder under the test temp dir.
+inline std::filesystem::path freshDir(const std::string& name) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("swarmbt_gp_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+}  // namespace swarmbt::test_support
