@@ -9,7 +9,7 @@
     argN         "TYPE: description", TYPE one of the codes of SPEC §3.1 (i8 angle8 fx53 f32 f5 n100)
     gp           "never" (not a GP primitive: Avoidance) or "optional" (off unless configured)
   In a body, an attribute value "$argN" is replaced by the behaviour's argument N.
-  A user's own behaviour file has the same form and is loaded with `--library FILE`.
+  A user's own behaviour file has the same form; every command loads it with its library option.
 -->
 <root BTCPP_format="4">
   <BehaviorTree ID="Exploration" kind="Action" description="Random walk: straight on, and a random new direction away from an obstacle ahead">

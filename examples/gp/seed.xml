@@ -1,8 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  A hand-written collective-transport controller, the seed of the README's demo evolution:
-
-    swarmbt evolve --seed-tree examples/gp/seed.xml --out runs/demo ...
+  A hand-written collective-transport controller, the seed tree of the README's demo evolution
+  (the command is in README.md).
 
   It is a framed controller (ReactiveFallback(Avoidance, evolved), SPEC §6), so `check` and
   `simulate` take it as it is; `evolve` recognises the frame and evolves what is inside it.

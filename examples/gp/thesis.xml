@@ -2,9 +2,7 @@
 <!--
   The thesis' evolution setup (§9 Table 9.1 with the changes of §10): the default of
   `swarmbt evolve`. Every element and attribute is optional; what is left out takes the value
-  written here. docs/evolution.md describes each parameter.
-
-    swarmbt evolve --config examples/gp/thesis.xml --out runs/thesis
+  written here. docs/evolution.md describes each parameter and the command that uses this file.
 -->
 <evolution>
   <!-- generations 0..199, N = 20 individuals, each simulated n_evals = 4 times per generation
