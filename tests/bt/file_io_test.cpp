@@ -1,0 +1,109 @@
+// bt::writeFileAtomic / bt::readTextFile: exact contents, overwrite, errors, and no temporary
+// file left behind.
+#include "bt/file_io.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+namespace swarmbt {
+namespace {
+
+namespace fs = std::filesystem;
+
+class FileIoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = (fs::temp_directory_path() / "swarmbt_file_io_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  /// The names of the entries of the test directory.
+  std::set<std::string> entries() const {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_)) names.insert(e.path().filename().string());
+    return names;
+  }
+  fs::path dir_;
+};
+
+TEST_F(FileIoTest, WritesAndReadsBackExactly) {
+  const std::string content = "<root>\n  <BehaviorTree/>\n</root>\n";
+  std::string error;
+  ASSERT_TRUE(bt::writeFileAtomic(path("tree.xml"), content, &error)) << error;
+  EXPECT_EQ(bt::readTextFile(path("tree.xml")), content);
+  EXPECT_EQ(entries(), (std::set<std::string>{"tree.xml"}));  // no temporary file left
+}
+
+TEST_F(FileIoTest, KeepsBinaryContentAndEmptyFiles) {
+  const std::string content("a\0b\r\n\xff", 6);
+  ASSERT_TRUE(bt::writeFileAtomic(path("bin"), content));
+  EXPECT_EQ(bt::readTextFile(path("bin")), content);
+  ASSERT_TRUE(bt::writeFileAtomic(path("empty"), ""));
+  EXPECT_EQ(bt::readTextFile(path("empty")), std::string());
+  EXPECT_EQ(fs::file_size(path("empty")), 0u);
+}
+
+TEST_F(FileIoTest, OverwritesWithShorterContent) {
+  ASSERT_TRUE(bt::writeFileAtomic(path("f.txt"), "a long first version\n"));
+  ASSERT_TRUE(bt::writeFileAtomic(path("f.txt"), "short\n"));
+  EXPECT_EQ(bt::readTextFile(path("f.txt")), "short\n");
+  EXPECT_EQ(entries(), (std::set<std::string>{"f.txt"}));
+}
+
+TEST_F(FileIoTest, AStaleTemporaryFileFromAnInterruptedWriteDoesNotLeakIntoTheResult) {
+  // writeFileAtomic writes to PATH.tmp.PID; an interrupted earlier write may have left one.
+  const std::string stale = path("f.txt") + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(stale);
+    out << "a much longer stale temporary content\n";
+  }
+  ASSERT_TRUE(bt::writeFileAtomic(path("f.txt"), "new\n"));
+  EXPECT_EQ(bt::readTextFile(path("f.txt")), "new\n");
+  EXPECT_EQ(entries(), (std::set<std::string>{"f.txt"}));
+}
+
+TEST_F(FileIoTest, AMissingDirectoryIsAnErrorAndCreatesNothing) {
+  std::string error;
+  EXPECT_FALSE(bt::writeFileAtomic(path("no/such/dir/f.txt"), "x", &error));
+  EXPECT_NE(error.find("No such file or directory"), std::string::npos) << error;
+  EXPECT_TRUE(entries().empty());
+  EXPECT_FALSE(bt::writeFileAtomic(path("no/f.txt"), "x"));  // no error string asked for
+}
+
+TEST_F(FileIoTest, AFailedRenameLeavesNoTemporaryFileAndTheTargetAlone) {
+  // The target is a non-empty directory: the temporary file can be written, the rename fails.
+  fs::create_directory(path("target"));
+  ASSERT_TRUE(bt::writeFileAtomic(path("target/inside"), "keep"));
+  std::string error;
+  EXPECT_FALSE(bt::writeFileAtomic(path("target"), "new", &error));
+  EXPECT_NE(error.find("rename"), std::string::npos) << error;
+  EXPECT_EQ(entries(), (std::set<std::string>{"target"}));
+  EXPECT_EQ(bt::readTextFile(path("target/inside")), "keep");
+}
+
+TEST_F(FileIoTest, ReadingAMissingFileIsAnError) {
+  std::string error;
+  EXPECT_EQ(bt::readTextFile(path("missing.xml"), &error), std::nullopt);
+  EXPECT_EQ(error, "No such file or directory");
+  EXPECT_EQ(bt::readTextFile(path("missing.xml")), std::nullopt);
+}
+
+TEST_F(FileIoTest, ReadingADirectoryIsAnError) {
+  std::string error;
+  EXPECT_EQ(bt::readTextFile(dir_.string(), &error), std::nullopt);
+  EXPECT_EQ(error, "Is a directory");
+}
+
+}  // namespace
+}  // namespace swarmbt
