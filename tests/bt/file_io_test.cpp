@@ -3,6 +3,10 @@
 #include "bt/file_io.h"
 
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+#include <vector>
 #include <unistd.h>
 
 #include <cstdlib>

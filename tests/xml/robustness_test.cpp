@@ -87,7 +87,9 @@ bool exercise(const std::string& text, const xml::BehaviourLibrary& library) {
   const auto reread = xml::readTreeText(once, "fuzz.xml", library, again);
   EXPECT_TRUE(reread.has_value()) << "the canonical text of an accepted file is refused:\n"
                                   << bt::formatAll(again) << "input:\n" << text << "\ncanonical:\n" << once;
-  if (reread) EXPECT_EQ(xml::writeCanonical(*reread, library), once) << "input:\n" << text;
+  if (reread) {
+    EXPECT_EQ(xml::writeCanonical(*reread, library), once) << "input:\n" << text;
+  }
   bt::Diagnostics buildProblems;
   auto tree = xml::buildTree(*doc, library, 1, buildProblems);
   EXPECT_TRUE(tree != nullptr) << "checked but not built:\n" << bt::formatAll(buildProblems) << "input:\n" << text;
