@@ -66,14 +66,33 @@ TEST_F(FileIoTest, OverwritesWithShorterContent) {
 }
 
 TEST_F(FileIoTest, AStaleTemporaryFileFromAnInterruptedWriteDoesNotLeakIntoTheResult) {
-  // writeFileAtomic writes to PATH.tmp.PID; an interrupted earlier write may have left one.
-  const std::string stale = path("f.txt") + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(stale);
+  // writeFileAtomic writes to PATH.tmp.PID.N; an interrupted earlier write may have left some
+  // (here: one for each of the next values of N).
+  for (int n = 0; n < 64; ++n) {
+    std::ofstream out(path("f.txt") + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(n));
     out << "a much longer stale temporary content\n";
   }
   ASSERT_TRUE(bt::writeFileAtomic(path("f.txt"), "new\n"));
   EXPECT_EQ(bt::readTextFile(path("f.txt")), "new\n");
+  for (const std::string& e : entries())  // nothing but the target and the stale files
+    EXPECT_TRUE(e == "f.txt" || e.rfind("f.txt.tmp.", 0) == 0) << e;
+}
+
+TEST_F(FileIoTest, ThreadsWritingTheSamePathDoNotShareATemporaryFile) {
+  std::vector<std::thread> threads;
+  std::atomic<int> failures{0};
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      const std::string text(1000, static_cast<char>('a' + t));
+      for (int i = 0; i < 50; ++i)
+        if (!bt::writeFileAtomic(path("f.txt"), text)) ++failures;
+    });
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(failures.load(), 0);
+  const auto text = bt::readTextFile(path("f.txt"));
+  ASSERT_TRUE(text);
+  ASSERT_EQ(text->size(), 1000u);
+  EXPECT_EQ(text->find_first_not_of(text->front()), std::string::npos);  // one writer's text, whole
   EXPECT_EQ(entries(), (std::set<std::string>{"f.txt"}));
 }
 
