@@ -9,29 +9,12 @@
 #include "nodes/manifest.h"
 #include "xml/element_path.h"
 #include "xml/expand.h"
+#include "xml/escape.h"
 
 namespace swarmbt::xml {
 namespace {
 
 using tinyxml2::XMLElement;
-
-std::string escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-std::string attribute(std::string_view name, std::string_view value) {
-  return " " + std::string(name) + "=\"" + escape(value) + "\"";
-}
 
 std::string pad(int indent) { return std::string(2 * static_cast<std::size_t>(indent), ' '); }
 
@@ -56,17 +39,17 @@ struct PortModel {
 /// description as <MetadataFields>, which Groot 1 ignores).
 void writeNodeModel(std::string_view kind, std::string_view id, const std::vector<PortModel>& ports,
                     std::string_view description, int indent, std::string& out) {
-  out += pad(indent) + "<" + std::string(kind) + attribute("ID", id) + ">\n";
+  out += pad(indent) + "<" + std::string(kind) + xmlAttribute("ID", id) + ">\n";
   for (std::size_t i = 0; i < ports.size(); ++i) {
     const PortModel& p = ports[i];
     const nodes::ArgTypeInfo& info = nodes::info(p.type);
     const char* tag = info.write ? "output_port" : "input_port";
-    out += pad(indent + 1) + "<" + tag + attribute("name", argName(i)) + attribute("type", info.groot_type) + ">" +
-           escape(portDescription(p.symbol, p.description, p.type)) + "</" + tag + ">\n";
+    out += pad(indent + 1) + "<" + tag + xmlAttribute("name", argName(i)) + xmlAttribute("type", info.groot_type) + ">" +
+           escapeXml(portDescription(p.symbol, p.description, p.type)) + "</" + tag + ">\n";
   }
   if (!description.empty()) {
     out += pad(indent + 1) + "<MetadataFields>\n";
-    out += pad(indent + 2) + "<Metadata" + attribute("description", description) + "/>\n";
+    out += pad(indent + 2) + "<Metadata" + xmlAttribute("description", description) + "/>\n";
     out += pad(indent + 1) + "</MetadataFields>\n";
   }
   out += pad(indent) + "</" + std::string(kind) + ">\n";
@@ -140,7 +123,7 @@ class GrootWriter {
       for (const BehaviourCall& call : parseBehaviourTreeId(id, library_)) {
         if (!showsBehaviour(*t, call, library_)) continue;
         std::string element = "<" + call.behaviour->name;
-        for (std::size_t i = 0; i < call.args.size(); ++i) element += attribute(argName(i), call.args[i]);
+        for (std::size_t i = 0; i < call.args.size(); ++i) element += xmlAttribute(argName(i), call.args[i]);
         out.push_back({document_.file(), t->GetLineNum(), elementPath(*t),
                        std::string("tree ") + id + " has the ID and the body that --behaviours subtree gives behaviour " +
                            call.behaviour->name + ", so swarmbt compact would turn it back into " + element +
@@ -154,17 +137,17 @@ class GrootWriter {
 
   void writeRoot(const XMLElement& root, std::string& out) {
     out += "<root";
-    if (options_.version == GrootVersion::Groot2) out += attribute("BTCPP_format", "4");
-    out += attribute("main_tree_to_execute", document_.mainTreeId());
+    if (options_.version == GrootVersion::Groot2) out += xmlAttribute("BTCPP_format", "4");
+    out += xmlAttribute("main_tree_to_execute", document_.mainTreeId());
     for (const tinyxml2::XMLAttribute* a = root.FirstAttribute(); a; a = a->Next())
       if (std::strcmp(a->Name(), "BTCPP_format") != 0 && std::strcmp(a->Name(), "main_tree_to_execute") != 0)
-        out += attribute(a->Name(), a->Value());
+        out += xmlAttribute(a->Name(), a->Value());
     out += ">\n";
     for (const tinyxml2::XMLNode* n = root.FirstChild(); n; n = n->NextSibling()) {
       if (const tinyxml2::XMLComment* c = n->ToComment()) {
         out += pad(1) + "<!--" + escapeComment(c->Value()) + "-->\n";
       } else if (const XMLElement* t = n->ToElement(); t && std::strcmp(t->Name(), "BehaviorTree") == 0) {
-        out += pad(1) + "<BehaviorTree" + attribute("ID", t->Attribute("ID") ? t->Attribute("ID") : "") + ">\n";
+        out += pad(1) + "<BehaviorTree" + xmlAttribute("ID", t->Attribute("ID") ? t->Attribute("ID") : "") + ">\n";
         for (const tinyxml2::XMLNode* c = t->FirstChild(); c; c = c->NextSibling()) {
           if (const tinyxml2::XMLComment* comment = c->ToComment())
             out += pad(2) + "<!--" + escapeComment(comment->Value()) + "-->\n";
@@ -178,7 +161,7 @@ class GrootWriter {
     for (std::size_t i = 0; i < generated_.size(); ++i) {
       const std::string id = generated_[i].id;
       const BehaviourCall call = generated_[i].call;
-      out += pad(1) + "<BehaviorTree" + attribute("ID", id) + ">\n";
+      out += pad(1) + "<BehaviorTree" + xmlAttribute("ID", id) + ">\n";
       element(*call.behaviour->body, &call.args, 2, out);
       out += pad(1) + "</BehaviorTree>\n";
     }
@@ -204,8 +187,8 @@ class GrootWriter {
   }
 
   std::string sharedBlackboard() const {
-    return options_.version == GrootVersion::Groot1 ? attribute("__shared_blackboard", "true")
-                                                    : attribute("_autoremap", "true");
+    return options_.version == GrootVersion::Groot1 ? xmlAttribute("__shared_blackboard", "true")
+                                                    : xmlAttribute("_autoremap", "true");
   }
 
   /// Writes one element and its children; `args` substitutes "$argN" inside behaviour bodies.
@@ -223,8 +206,8 @@ class GrootWriter {
     const std::string name = e.Name();
     const char* label = e.Attribute("name");
     if (name == "SubTree") {
-      out += pad(indent) + "<SubTree" + attribute("ID", e.Attribute("ID") ? e.Attribute("ID") : "");
-      if (label) out += attribute("name", label);
+      out += pad(indent) + "<SubTree" + xmlAttribute("ID", e.Attribute("ID") ? e.Attribute("ID") : "");
+      if (label) out += xmlAttribute("name", label);
       out += sharedBlackboard() + "/>\n";
       return;
     }
@@ -249,8 +232,8 @@ class GrootWriter {
           const char* v = e.Attribute(argName(i).c_str());
           call.args.push_back(canonicalArgText(v ? value(v) : "", &b->params[i]));
         }
-        out += pad(indent) + "<SubTree" + attribute("ID", generatedId(call));
-        if (label) out += attribute("name", label);
+        out += pad(indent) + "<SubTree" + xmlAttribute("ID", generatedId(call));
+        if (label) out += xmlAttribute("name", label);
         out += sharedBlackboard() + "/>\n";
         return;
       }
@@ -262,18 +245,18 @@ class GrootWriter {
     }
 
     out += pad(indent) + "<" + tag;
-    if (!id.empty()) out += attribute("ID", id);
-    if (label) out += attribute("name", label);
+    if (!id.empty()) out += xmlAttribute("ID", id);
+    if (label) out += xmlAttribute("name", label);
     std::size_t count = 0;
     for (;; ++count) {
       const char* v = e.Attribute(argName(count).c_str());
       if (!v) break;
-      out += attribute(argName(count), canonicalArgText(value(v), count < types.size() ? &types[count] : nullptr));
+      out += xmlAttribute(argName(count), canonicalArgText(value(v), count < types.size() ? &types[count] : nullptr));
     }
     std::set<std::string> written{"name"};
     for (std::size_t i = 0; i < count; ++i) written.insert(argName(i));
     for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next())
-      if (!written.count(a->Name())) out += attribute(a->Name(), value(a->Value()));
+      if (!written.count(a->Name())) out += xmlAttribute(a->Name(), value(a->Value()));
 
     bool hasChildren = false;
     for (const tinyxml2::XMLNode* n = e.FirstChild(); n; n = n->NextSibling())

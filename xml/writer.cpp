@@ -6,36 +6,22 @@
 
 #include "nodes/manifest.h"
 #include "xml/values.h"
+#include "xml/escape.h"
 
 namespace swarmbt::xml {
 namespace {
 
 using tinyxml2::XMLElement;
 
-std::string escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-std::string attribute(std::string_view name, std::string_view value) {
-  return " " + std::string(name) + "=\"" + escape(value) + "\"";
-}
-
-/// N for an attribute named "argN", else -1.
+/// N for an attribute named "argN" (N up to 4 digits), else -1.
 long argIndex(std::string_view n) {
-  if (n.size() < 4 || n.substr(0, 3) != "arg" || n.find_first_not_of("0123456789", 3) != std::string_view::npos ||
-      n.size() > 7)
-    return -1;
-  return std::stol(std::string(n.substr(3)));
+  if (n.size() < 4 || n.size() > 7 || n.substr(0, 3) != "arg") return -1;
+  long k = 0;
+  for (char c : n.substr(3)) {
+    if (c < '0' || c > '9') return -1;
+    k = 10 * k + (c - '0');
+  }
+  return k;
 }
 
 /// The argument types of a node, when known (primitive or behaviour).
@@ -79,27 +65,27 @@ void writeElement(const XMLElement& e, const BehaviourLibrary& library, int inde
   const bool isRoot = std::strcmp(e.Name(), "root") == 0;
   if (isRoot) {
     // BTCPP_format and main_tree_to_execute first, then the other attributes as they came.
-    if (const char* f = e.Attribute("BTCPP_format")) out += attribute("BTCPP_format", f);
-    if (const char* m = e.Attribute("main_tree_to_execute")) out += attribute("main_tree_to_execute", m);
+    if (const char* f = e.Attribute("BTCPP_format")) out += xmlAttribute("BTCPP_format", f);
+    if (const char* m = e.Attribute("main_tree_to_execute")) out += xmlAttribute("main_tree_to_execute", m);
     for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next())
       if (std::strcmp(a->Name(), "BTCPP_format") != 0 && std::strcmp(a->Name(), "main_tree_to_execute") != 0)
-        out += attribute(a->Name(), a->Value());
+        out += xmlAttribute(a->Name(), a->Value());
   } else {
     // name, ID, arg0..argN, then anything else in input order.
-    if (const char* id = e.Attribute("ID")) out += attribute("ID", id);
-    if (const char* name = e.Attribute("name")) out += attribute("name", name);
+    if (const char* id = e.Attribute("ID")) out += xmlAttribute("ID", id);
+    if (const char* name = e.Attribute("name")) out += xmlAttribute("name", name);
     const auto types = argTypes(e, library);
     std::size_t count = 0;  // arg0..arg(count-1) are present
     for (;; ++count) {
       const std::string key = "arg" + std::to_string(count);
       const char* v = e.Attribute(key.c_str());
       if (!v) break;
-      out += attribute(key, canonicalValue(v, count < types.size() ? &types[count] : nullptr));
+      out += xmlAttribute(key, canonicalValue(v, count < types.size() ? &types[count] : nullptr));
     }
     for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
       const std::string_view n = a->Name();
       const bool written = n == "ID" || n == "name" || argIndex(n) < static_cast<long>(count);
-      if (!written) out += attribute(n, a->Value());
+      if (!written) out += xmlAttribute(n, a->Value());
     }
   }
   bool hasChildren = false;

@@ -1,0 +1,13 @@
+#pragma once
+#include <string>
+#include <string_view>
+
+namespace swarmbt::xml {
+
+/// Text with & < > " replaced by their entities, for attribute values and text written by hand.
+std::string escapeXml(std::string_view text);
+
+/// ` name="escaped value"`, with the leading space.
+std::string xmlAttribute(std::string_view name, std::string_view value);
+
+}  // namespace swarmbt::xml
