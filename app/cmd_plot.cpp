@@ -4,9 +4,9 @@
 #include <memory>
 
 #include "app/command.h"
+#include "app/common.h"
 #include "bt/file_io.h"
 #include "viz/fitness_plot.h"
-#include "viz/png_export.h"
 
 namespace swarmbt::app {
 namespace {
@@ -18,11 +18,6 @@ struct PlotCommandOptions {
   std::string title = "Normalised fitness per generation";
   bool png = false;
 };
-
-std::string pngPath(const std::string& svg) {
-  if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".svg") == 0) return svg.substr(0, svg.size() - 4) + ".png";
-  return svg + ".png";
-}
 
 std::function<int()> setupPlot(CLI::App& app) {
   auto opt = std::make_shared<PlotCommandOptions>();
@@ -56,15 +51,7 @@ std::function<int()> setupPlot(CLI::App& app) {
       return 1;
     }
     std::cerr << "wrote " << opt->output << " (" << runs.size() << (runs.size() == 1 ? " run" : " runs") << ")\n";
-    if (opt->png) {
-      const std::string png = pngPath(opt->output);
-      if (!viz::svgToPng(opt->output, png, 1.0, &error)) {
-        std::cerr << png << ": " << error << "\n";
-        return 1;
-      }
-      std::cerr << "wrote " << png << "\n";
-    }
-    return 0;
+    return (opt->png && !writePngBeside(opt->output)) ? 1 : 0;
   };
 }
 

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "app/command.h"
+#include "app/common.h"
 #include "bt/file_io.h"
-#include "viz/png_export.h"
 #include "viz/scene_svg.h"
 #include "viz/svg_text.h"
 #include "viz/trace.h"
@@ -21,11 +21,6 @@ struct SnapshotOptions {
 };
 
 /// frame.svg -> frame.png; other names get .png appended.
-std::string pngPath(const std::string& svg) {
-  if (svg.size() > 4 && svg.compare(svg.size() - 4, 4, ".svg") == 0) return svg.substr(0, svg.size() - 4) + ".png";
-  return svg + ".png";
-}
-
 std::function<int()> setupSnapshot(CLI::App& app) {
   auto opt = std::make_shared<SnapshotOptions>();
   app.add_option("TRACE", opt->trace, "trace written by `swarmbt simulate --trace`")->required();
@@ -52,15 +47,7 @@ std::function<int()> setupSnapshot(CLI::App& app) {
       return 1;
     }
     std::cerr << "wrote " << opt->output << ": " << viz::timeLabel(trace->steps[step]) << "\n";
-    if (opt->png) {
-      const std::string png = pngPath(opt->output);
-      if (!viz::svgToPng(opt->output, png, 1.0, &error)) {
-        std::cerr << png << ": " << error << "\n";
-        return 1;
-      }
-      std::cerr << "wrote " << png << "\n";
-    }
-    return 0;
+    return (opt->png && !writePngBeside(opt->output)) ? 1 : 0;
   };
 }
 

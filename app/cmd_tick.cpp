@@ -54,7 +54,7 @@ std::optional<Setting> parseSetting(const std::string& text, const bt::Blackboar
   std::string why;
   const auto value = xml::parseArgText(text.substr(eq + 1), &why);
   if (!value) return fail("the value is " + why);
-  Setting s{*entry};
+  Setting s{*entry, 0.0, {}};
   if (spec.type == bt::ValueType::Scalar) {
     const double* v = std::get_if<double>(&*value);
     if (!v) return fail(name + " is a scalar: give a number");

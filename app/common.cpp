@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "bt/file_io.h"
+#include "viz/png_export.h"
 
 namespace swarmbt::app {
 
@@ -38,6 +39,18 @@ bool writeOutput(const std::string& path, const std::string& text, const std::st
     std::cerr << "swarmbt " << command << ": cannot write " << path << ": " << why << "\n";
     return false;
   }
+  return true;
+}
+
+bool writePngBeside(const std::string& svgPath) {
+  const bool svgSuffix = svgPath.size() > 4 && svgPath.compare(svgPath.size() - 4, 4, ".svg") == 0;
+  const std::string png = (svgSuffix ? svgPath.substr(0, svgPath.size() - 4) : svgPath) + ".png";
+  std::string error;
+  if (!viz::svgToPng(svgPath, png, 1.0, &error)) {
+    std::cerr << png << ": " << error << "\n";
+    return false;
+  }
+  std::cerr << "wrote " << png << "\n";
   return true;
 }
 

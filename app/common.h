@@ -24,6 +24,10 @@ std::optional<xml::TreeDocument> loadTree(const std::string& path, const xml::Be
 /// Writes text to a file atomically, or to stdout when path is "-"; false after printing why.
 bool writeOutput(const std::string& path, const std::string& text, const std::string& command);
 
+/// With --png: converts the written SVG to a PNG beside it (FILE.svg -> FILE.png); false after
+/// printing why it could not.
+bool writePngBeside(const std::string& svgPath);
+
 /// Adds the common --library option.
 void addLibraryOption(CLI::App& app, std::vector<std::string>& files);
 
