@@ -205,20 +205,28 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
     return std::nullopt;
   }
   if (trees.size() == 1 && !trees[0]->Attribute("ID")) trees[0]->SetAttribute("ID", "MainTree");
+  // The trees whose nodes can be checked: an ID of their own and one child. A problem with the
+  // file's structure does not hide the problems inside its trees.
+  std::vector<XMLElement*> checked;
   for (XMLElement* t : trees) {
     const char* id = t->Attribute("ID");
     if (!id || !*id) {
       report(*t, "<BehaviorTree> needs an ID when the file has several trees");
       continue;
     }
-    if (!ids.insert(id).second) report(*t, std::string("two trees have the ID \"") + id + "\"");
+    bool good = ids.insert(id).second;
+    if (!good) report(*t, std::string("two trees have the ID \"") + id + "\"");
     for (const tinyxml2::XMLAttribute* a = t->FirstAttribute(); a; a = a->Next())
       if (std::strcmp(a->Name(), "ID") != 0 && std::strcmp(a->Name(), "_fullpath") != 0)
         report(*t, std::string("unknown attribute ") + a->Name() + " on <BehaviorTree>");
     t->DeleteAttribute("_fullpath");
     int children = 0;
     for (const XMLElement* c = t->FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
-    if (children != 1) report(*t, "<BehaviorTree> must have exactly one child node, has " + std::to_string(children));
+    if (children != 1) {
+      report(*t, "<BehaviorTree> must have exactly one child node, has " + std::to_string(children));
+      good = false;
+    }
+    if (good) checked.push_back(t);
   }
 
   if (const char* format = top->Attribute("BTCPP_format");
@@ -232,17 +240,17 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
   } else {
     report(*top, "several trees and no main_tree_to_execute: say which tree runs");
   }
-  if (out.size() != before) return std::nullopt;
 
   Normaliser normaliser(file, library, out);
-  for (XMLElement* t : trees) normaliser.element(*t->FirstChildElement());
-  if (out.size() != before) return std::nullopt;
+  const std::size_t beforeNormalising = out.size();
+  for (XMLElement* t : checked) normaliser.element(*t->FirstChildElement());
+  if (out.size() != beforeNormalising) return std::nullopt;
 
-  for (XMLElement* t : trees) checkElement(*t->FirstChildElement(), library, out, file);
+  for (XMLElement* t : checked) checkElement(*t->FirstChildElement(), library, out, file);
 
   // SubTree references must not form a cycle.
   std::map<std::string, std::vector<const XMLElement*>> refs;
-  for (XMLElement* t : trees) subtreeRefs(*t->FirstChildElement(), refs[t->Attribute("ID")]);
+  for (XMLElement* t : checked) subtreeRefs(*t->FirstChildElement(), refs[t->Attribute("ID")]);
   std::map<std::string, int> state;  // 0 new, 1 on the path, 2 done
   std::vector<std::string> path;
   std::function<void(const std::string&)> dfs = [&](const std::string& id) {
@@ -262,7 +270,7 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
     path.pop_back();
     state[id] = 2;
   };
-  for (XMLElement* t : trees)
+  for (XMLElement* t : checked)
     if (state[t->Attribute("ID")] == 0) dfs(t->Attribute("ID"));
 
   if (out.size() != before) return std::nullopt;

@@ -126,7 +126,14 @@ TEST(DiagnosticsTest, BadTreesAndRootContents) {
   EXPECT_EQ(readProblems("<root main_tree_to_execute=\"A\">\n<BehaviorTree ID=\"A\"><SubTree ID=\"B\"/></BehaviorTree>\n"
                          "<BehaviorTree><Stop/></BehaviorTree>\n</root>",
                          "bad.xml"),
-            Lines{"bad.xml:3: /BehaviorTree: <BehaviorTree> needs an ID when the file has several trees"});
+            (Lines{"bad.xml:3: /BehaviorTree: <BehaviorTree> needs an ID when the file has several trees",
+                   "bad.xml:2: /BehaviorTree[A]/SubTree: SubTree names no tree: \"B\""}));
+  // A problem with the file's structure does not hide the problems inside its trees.
+  EXPECT_EQ(readProblems("<root main_tree_to_execute=\"X\">\n<BehaviorTree ID=\"A\">\n<Mulav arg0=\"{vprox}\" arg1=\"{vzero}\" "
+                         "arg2=\"1.000\" arg3=\"{vzero}\"/>\n</BehaviorTree>\n</root>",
+                         "bad.xml"),
+            (Lines{"bad.xml:1: main_tree_to_execute names no tree: \"X\"",
+                   "bad.xml:3: /BehaviorTree[A]/Mulav: arg0 is written, but {vprox} is read-only"}));
   EXPECT_EQ(readProblems("<BehaviorTree ID=\"A\" foo=\"1\"><Stop/></BehaviorTree>", "bad.xml"),
             Lines{"bad.xml:1: /BehaviorTree[A]: unknown attribute foo on <BehaviorTree>"});
 }
