@@ -2,6 +2,7 @@
 // Shared helpers of the GP tests: the shipped library, the thesis primitive set, a stub
 // fitness that needs no physics, and file helpers for the run-folder tests.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -74,7 +75,9 @@ inline void writeFile(const std::filesystem::path& p, const std::string& text) {
 
 /// A fresh empty folder under the test temp dir.
 inline std::filesystem::path freshDir(const std::string& name) {
-  const auto dir = std::filesystem::path(::testing::TempDir()) / ("swarmbt_gp_" + name);
+  // The process id keeps tests that ctest runs in parallel apart.
+  const auto dir = std::filesystem::path(::testing::TempDir()) /
+                   ("swarmbt_gp_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

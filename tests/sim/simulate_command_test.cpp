@@ -1,6 +1,8 @@
 // `swarmbt simulate`: text and JSON output, traces, thread independence and errors.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <string>
 
@@ -21,7 +23,10 @@ struct Result {
 const std::string kSource = SWARMBT_SOURCE_DIR;
 const std::string kTransport = kSource + "/examples/controllers/transport.xml";
 
-std::string temp(const std::string& name) { return ::testing::TempDir() + "/swarmbt_simcmd_" + name; }
+// A name of its own per process: ctest runs the tests of this program in parallel.
+std::string temp(const std::string& name) {
+  return ::testing::TempDir() + "/swarmbt_simcmd_" + std::to_string(::getpid()) + "_" + name;
+}
 
 Result simulate(const std::string& args) {
   const std::string out = temp("stdout"), err = temp("stderr");

@@ -1,6 +1,7 @@
 // The trace of docs/trace-format.md: header, step and summary lines, and the replay viewer's
 // reader accepting it.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <sstream>
 
@@ -98,7 +99,7 @@ TEST(Trace, WrittenAtomically) {
   Scenario s = testing::arenaWith({{2, 0.0, 0.0, 0.0}});
   World world(s, {{1.0, 0.0, 0.0}});
   trace.begin(world, 1);
-  const std::string path = ::testing::TempDir() + "/swarmbt_sim_trace.jsonl";
+  const std::string path = ::testing::TempDir() + "/swarmbt_sim_trace_" + std::to_string(::getpid()) + ".jsonl";
   std::string error;
   ASSERT_TRUE(trace.write(path, &error)) << error;
   EXPECT_EQ(bt::readTextFile(path).value_or(""), trace.text());
