@@ -14,7 +14,7 @@
 #include "xml/tree_document.h"
 #include "xml/values.h"
 #include "xml/xml_errors.h"
-#include "xml/escape.h"
+#include "bt/xml_escape.h"
 
 namespace swarmbt::gp {
 namespace {
@@ -320,7 +320,7 @@ std::string writeConfigText(const GpConfig& c, const xml::BehaviourLibrary& libr
        "\" evals=\"" + std::to_string(c.evals) + "\" threads=\"" + std::to_string(c.threads) + "\" seed=\"" +
        std::to_string(c.seed) + "\"/>\n";
   s += "  <scenario";
-  if (!c.scenario_file.empty()) s += " file=\"" + xml::escapeXml(c.scenario_file) + "\"";
+  if (!c.scenario_file.empty()) s += " file=\"" + bt::escapeXml(c.scenario_file) + "\"";
   if (c.t_sim_s) s += " t_sim=\"" + real(*c.t_sim_s) + "\"";
   if (c.t_explore_s) s += " t_explore=\"" + real(*c.t_explore_s) + "\"";
   s += "/>\n";
@@ -334,11 +334,11 @@ std::string writeConfigText(const GpConfig& c, const xml::BehaviourLibrary& libr
   s += "    <terminals>" + joined(c.primitives.terminals) + "</terminals>\n";
   s += "    <entries>" + joined(c.primitives.entries) + "</entries>\n";
   s += "  </primitives>\n";
-  for (const auto& l : c.libraries) s += "  <library file=\"" + xml::escapeXml(l) + "\"/>\n";
+  for (const auto& l : c.libraries) s += "  <library file=\"" + bt::escapeXml(l) + "\"/>\n";
   if (c.seed_tree) {
     s += "  <seed_tree>\n" + c.seed_tree->text(library, 2) + "  </seed_tree>\n";
   } else if (!c.seed_tree_file.empty()) {
-    s += "  <seed_tree file=\"" + xml::escapeXml(c.seed_tree_file) + "\"/>\n";
+    s += "  <seed_tree file=\"" + bt::escapeXml(c.seed_tree_file) + "\"/>\n";
   }
   s += "</evolution>\n";
   return s;

@@ -13,7 +13,7 @@
 #include "gp/generation.h"
 #include "xml/writer.h"
 #include "xml/xml_errors.h"
-#include "xml/escape.h"
+#include "bt/xml_escape.h"
 
 namespace swarmbt::gp {
 namespace {
@@ -59,7 +59,7 @@ bool readInt(const XMLElement& e, const char* name, Int& into) {
 std::string individualXml(const Individual& ind, int index, const xml::BehaviourLibrary& library, bool exactNumbers,
                           const std::string& extra = {}) {
   auto num = [&](double v) { return exactNumbers ? exact(v) : fixed(v, 6); };
-  std::string s = "  <individual index=\"" + std::to_string(index) + "\" origin=\"" + xml::escapeXml(ind.origin) +
+  std::string s = "  <individual index=\"" + std::to_string(index) + "\" origin=\"" + bt::escapeXml(ind.origin) +
                   "\" fitness=\"" + num(ind.fitness) + "\" normalised=\"" + num(ind.normalised) + "\"" + extra +
                   " size=\"" + std::to_string(ind.size) + "\" depth=\"" + std::to_string(ind.depth) + "\">\n";
   s += ind.genome.text(library, 2);
@@ -88,7 +88,7 @@ std::string stateXml(const RunState& st, const xml::BehaviourLibrary& library) {
   s += "<evolution_state version=\"1\" generation=\"" + std::to_string(st.generation) + "\" seed=\"" +
        std::to_string(st.seed) + "\" evaluations=\"" + std::to_string(st.evaluations) + "\" seconds=\"" +
        exact(st.seconds) + "\">\n";
-  for (const auto& row : st.csv_rows) s += "  <row>" + xml::escapeXml(row) + "</row>\n";
+  for (const auto& row : st.csv_rows) s += "  <row>" + bt::escapeXml(row) + "</row>\n";
   if (st.best) {
     std::string b = individualXml(*st.best, st.best_index, library, true,
                                   " generation=\"" + std::to_string(st.best_generation) + "\"");

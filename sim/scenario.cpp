@@ -11,6 +11,7 @@
 #include "sim/constants.h"
 #include "sim/load_geometry.h"
 #include "sim/number_format.h"
+#include "bt/xml_escape.h"
 
 namespace swarmbt::sim {
 
@@ -289,16 +290,7 @@ std::optional<Scenario> readScenarioFile(const std::string& path, bt::Diagnostic
 
 std::string writeScenarioText(const Scenario& s) {
   auto n = [](double v) { return formatShortest(v); };
-  std::string name;
-  for (char c : s.name) {
-    switch (c) {
-      case '&': name += "&amp;"; break;
-      case '<': name += "&lt;"; break;
-      case '>': name += "&gt;"; break;
-      case '"': name += "&quot;"; break;
-      default: name += c;
-    }
-  }
+  const std::string name = bt::escapeXml(s.name);
   std::string t = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   t += "<Scenario name=\"" + name + "\" seed=\"" + std::to_string(s.seed) + "\">\n";
   t += "  <Arena width=\"" + n(s.arena_width_m) + "\" height=\"" + n(s.arena_height_m) + "\"/>\n";

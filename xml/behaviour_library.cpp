@@ -10,6 +10,21 @@
 
 namespace swarmbt::xml {
 
+int placeholderIndex(const char* text) {
+  if (text[0] != '$' || std::strncmp(text + 1, "arg", 3) != 0 || text[4] == '\0') return -1;
+  int k = 0;
+  for (const char* p = text + 4; *p; ++p) {
+    if (*p < '0' || *p > '9' || k > 100000) return -1;
+    k = 10 * k + (*p - '0');
+  }
+  return k;
+}
+
+std::string substitutePlaceholder(const char* text, const std::vector<std::string>* args) {
+  const int k = args ? placeholderIndex(text) : -1;
+  return (k >= 0 && static_cast<std::size_t>(k) < args->size()) ? (*args)[static_cast<std::size_t>(k)] : text;
+}
+
 BehaviourLibrary::BehaviourLibrary() = default;
 BehaviourLibrary::BehaviourLibrary(BehaviourLibrary&&) noexcept = default;
 BehaviourLibrary& BehaviourLibrary::operator=(BehaviourLibrary&&) noexcept = default;

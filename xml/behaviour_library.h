@@ -28,6 +28,14 @@ struct Behaviour {
   int line = 0;
 };
 
+/// N for a body attribute value that is exactly "$argN", the placeholder of the behaviour's
+/// argument N; -1 for any other text ("$argument", "$arg", "{vvote}", ...).
+int placeholderIndex(const char* text);
+
+/// The text with a "$argN" placeholder replaced by (*args)[N]; any other text, a placeholder
+/// with no such argument, or a null `args`, gives the text as written.
+std::string substitutePlaceholder(const char* text, const std::vector<std::string>* args);
+
 /// The behaviours known to a run: the shipped library (nodes/behaviours.xml) and any user
 /// files loaded after it. A behaviour body may use primitives and earlier or later behaviours
 /// (not itself, directly or indirectly).

@@ -110,7 +110,7 @@ class Builder {
   std::optional<std::string> argText(const XMLElement& e, const char* attribute) {
     std::string text = e.Attribute(attribute);
     if (text.size() > 1 && text[0] == '$') {
-      const int k = argIndex(text.c_str() + 1);
+      const int k = placeholderIndex(text.c_str());
       if (calls_.empty() || k < 0 || static_cast<std::size_t>(k) >= calls_.back().args.size()) {
         error(e, std::string(attribute) + ": placeholder \"" + text + "\" names no parameter of the behaviour");
         return std::nullopt;

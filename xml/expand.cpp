@@ -21,16 +21,7 @@ const XMLElement* findTree(const XMLElement& anywhere, const char* id) {
 
 void expand(const XMLElement& e, const BehaviourLibrary& library, const std::vector<std::string>* args,
             tinyxml2::XMLNode& parent) {
-  auto value = [&](const char* text) -> std::string {
-    // "$argN" (as the builder reads it); anything else, "$argument" too, is kept as written.
-    if (args && text[0] == '$' && std::strncmp(text + 1, "arg", 3) == 0 && text[4] != '\0') {
-      std::size_t k = 0;
-      const char* p = text + 4;
-      for (; *p >= '0' && *p <= '9' && k <= args->size(); ++p) k = k * 10 + static_cast<std::size_t>(*p - '0');
-      if (*p == '\0' && k < args->size()) return (*args)[k];
-    }
-    return text;
-  };
+  auto value = [&](const char* text) { return substitutePlaceholder(text, args); };
   if (std::strcmp(e.Name(), "SubTree") == 0) {
     if (const XMLElement* t = e.Attribute("ID") ? findTree(e, e.Attribute("ID")) : nullptr)
       if (const XMLElement* body = t->FirstChildElement()) expand(*body, library, args, parent);

@@ -9,7 +9,7 @@
 #include "nodes/manifest.h"
 #include "xml/element_path.h"
 #include "xml/expand.h"
-#include "xml/escape.h"
+#include "bt/xml_escape.h"
 
 namespace swarmbt::xml {
 namespace {
@@ -39,17 +39,17 @@ struct PortModel {
 /// description as <MetadataFields>, which Groot 1 ignores).
 void writeNodeModel(std::string_view kind, std::string_view id, const std::vector<PortModel>& ports,
                     std::string_view description, int indent, std::string& out) {
-  out += pad(indent) + "<" + std::string(kind) + xmlAttribute("ID", id) + ">\n";
+  out += pad(indent) + "<" + std::string(kind) + bt::xmlAttribute("ID", id) + ">\n";
   for (std::size_t i = 0; i < ports.size(); ++i) {
     const PortModel& p = ports[i];
     const nodes::ArgTypeInfo& info = nodes::info(p.type);
     const char* tag = info.write ? "output_port" : "input_port";
-    out += pad(indent + 1) + "<" + tag + xmlAttribute("name", argName(i)) + xmlAttribute("type", info.groot_type) + ">" +
-           escapeXml(portDescription(p.symbol, p.description, p.type)) + "</" + tag + ">\n";
+    out += pad(indent + 1) + "<" + tag + bt::xmlAttribute("name", argName(i)) + bt::xmlAttribute("type", info.groot_type) + ">" +
+           bt::escapeXml(portDescription(p.symbol, p.description, p.type)) + "</" + tag + ">\n";
   }
   if (!description.empty()) {
     out += pad(indent + 1) + "<MetadataFields>\n";
-    out += pad(indent + 2) + "<Metadata" + xmlAttribute("description", description) + "/>\n";
+    out += pad(indent + 2) + "<Metadata" + bt::xmlAttribute("description", description) + "/>\n";
     out += pad(indent + 1) + "</MetadataFields>\n";
   }
   out += pad(indent) + "</" + std::string(kind) + ">\n";
@@ -123,7 +123,7 @@ class GrootWriter {
       for (const BehaviourCall& call : parseBehaviourTreeId(id, library_)) {
         if (!showsBehaviour(*t, call, library_)) continue;
         std::string element = "<" + call.behaviour->name;
-        for (std::size_t i = 0; i < call.args.size(); ++i) element += xmlAttribute(argName(i), call.args[i]);
+        for (std::size_t i = 0; i < call.args.size(); ++i) element += bt::xmlAttribute(argName(i), call.args[i]);
         out.push_back({document_.file(), t->GetLineNum(), elementPath(*t),
                        std::string("tree ") + id + " has the ID and the body that --behaviours subtree gives behaviour " +
                            call.behaviour->name + ", so swarmbt compact would turn it back into " + element +
@@ -137,17 +137,17 @@ class GrootWriter {
 
   void writeRoot(const XMLElement& root, std::string& out) {
     out += "<root";
-    if (options_.version == GrootVersion::Groot2) out += xmlAttribute("BTCPP_format", "4");
-    out += xmlAttribute("main_tree_to_execute", document_.mainTreeId());
+    if (options_.version == GrootVersion::Groot2) out += bt::xmlAttribute("BTCPP_format", "4");
+    out += bt::xmlAttribute("main_tree_to_execute", document_.mainTreeId());
     for (const tinyxml2::XMLAttribute* a = root.FirstAttribute(); a; a = a->Next())
       if (std::strcmp(a->Name(), "BTCPP_format") != 0 && std::strcmp(a->Name(), "main_tree_to_execute") != 0)
-        out += xmlAttribute(a->Name(), a->Value());
+        out += bt::xmlAttribute(a->Name(), a->Value());
     out += ">\n";
     for (const tinyxml2::XMLNode* n = root.FirstChild(); n; n = n->NextSibling()) {
       if (const tinyxml2::XMLComment* c = n->ToComment()) {
         out += pad(1) + "<!--" + escapeComment(c->Value()) + "-->\n";
       } else if (const XMLElement* t = n->ToElement(); t && std::strcmp(t->Name(), "BehaviorTree") == 0) {
-        out += pad(1) + "<BehaviorTree" + xmlAttribute("ID", t->Attribute("ID") ? t->Attribute("ID") : "") + ">\n";
+        out += pad(1) + "<BehaviorTree" + bt::xmlAttribute("ID", t->Attribute("ID") ? t->Attribute("ID") : "") + ">\n";
         for (const tinyxml2::XMLNode* c = t->FirstChild(); c; c = c->NextSibling()) {
           if (const tinyxml2::XMLComment* comment = c->ToComment())
             out += pad(2) + "<!--" + escapeComment(comment->Value()) + "-->\n";
@@ -161,7 +161,7 @@ class GrootWriter {
     for (std::size_t i = 0; i < generated_.size(); ++i) {
       const std::string id = generated_[i].id;
       const BehaviourCall call = generated_[i].call;
-      out += pad(1) + "<BehaviorTree" + xmlAttribute("ID", id) + ">\n";
+      out += pad(1) + "<BehaviorTree" + bt::xmlAttribute("ID", id) + ">\n";
       element(*call.behaviour->body, &call.args, 2, out);
       out += pad(1) + "</BehaviorTree>\n";
     }
@@ -187,27 +187,18 @@ class GrootWriter {
   }
 
   std::string sharedBlackboard() const {
-    return options_.version == GrootVersion::Groot1 ? xmlAttribute("__shared_blackboard", "true")
-                                                    : xmlAttribute("_autoremap", "true");
+    return options_.version == GrootVersion::Groot1 ? bt::xmlAttribute("__shared_blackboard", "true")
+                                                    : bt::xmlAttribute("_autoremap", "true");
   }
 
   /// Writes one element and its children; `args` substitutes "$argN" inside behaviour bodies.
   void element(const XMLElement& e, const std::vector<std::string>* args, int indent, std::string& out) {
-    auto value = [&](const char* text) -> std::string {
-      // "$argN" exactly, as the builder and expandDocument read it.
-      if (args && text[0] == '$' && std::strncmp(text + 1, "arg", 3) == 0 && text[4] != '\0') {
-        std::size_t k = 0;
-        const char* p = text + 4;
-        for (; *p >= '0' && *p <= '9' && k <= args->size(); ++p) k = k * 10 + static_cast<std::size_t>(*p - '0');
-        if (*p == '\0' && k < args->size()) return (*args)[k];
-      }
-      return text;
-    };
+    auto value = [&](const char* text) { return substitutePlaceholder(text, args); };
     const std::string name = e.Name();
     const char* label = e.Attribute("name");
     if (name == "SubTree") {
-      out += pad(indent) + "<SubTree" + xmlAttribute("ID", e.Attribute("ID") ? e.Attribute("ID") : "");
-      if (label) out += xmlAttribute("name", label);
+      out += pad(indent) + "<SubTree" + bt::xmlAttribute("ID", e.Attribute("ID") ? e.Attribute("ID") : "");
+      if (label) out += bt::xmlAttribute("name", label);
       out += sharedBlackboard() + "/>\n";
       return;
     }
@@ -232,8 +223,8 @@ class GrootWriter {
           const char* v = e.Attribute(argName(i).c_str());
           call.args.push_back(canonicalArgText(v ? value(v) : "", &b->params[i]));
         }
-        out += pad(indent) + "<SubTree" + xmlAttribute("ID", generatedId(call));
-        if (label) out += xmlAttribute("name", label);
+        out += pad(indent) + "<SubTree" + bt::xmlAttribute("ID", generatedId(call));
+        if (label) out += bt::xmlAttribute("name", label);
         out += sharedBlackboard() + "/>\n";
         return;
       }
@@ -245,18 +236,18 @@ class GrootWriter {
     }
 
     out += pad(indent) + "<" + tag;
-    if (!id.empty()) out += xmlAttribute("ID", id);
-    if (label) out += xmlAttribute("name", label);
+    if (!id.empty()) out += bt::xmlAttribute("ID", id);
+    if (label) out += bt::xmlAttribute("name", label);
     std::size_t count = 0;
     for (;; ++count) {
       const char* v = e.Attribute(argName(count).c_str());
       if (!v) break;
-      out += xmlAttribute(argName(count), canonicalArgText(value(v), count < types.size() ? &types[count] : nullptr));
+      out += bt::xmlAttribute(argName(count), canonicalArgText(value(v), count < types.size() ? &types[count] : nullptr));
     }
     std::set<std::string> written{"name"};
     for (std::size_t i = 0; i < count; ++i) written.insert(argName(i));
     for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next())
-      if (!written.count(a->Name())) out += xmlAttribute(a->Name(), value(a->Value()));
+      if (!written.count(a->Name())) out += bt::xmlAttribute(a->Name(), value(a->Value()));
 
     bool hasChildren = false;
     for (const tinyxml2::XMLNode* n = e.FirstChild(); n; n = n->NextSibling())

@@ -6,7 +6,7 @@
 
 #include "nodes/manifest.h"
 #include "xml/values.h"
-#include "xml/escape.h"
+#include "bt/xml_escape.h"
 
 namespace swarmbt::xml {
 namespace {
@@ -65,27 +65,27 @@ void writeElement(const XMLElement& e, const BehaviourLibrary& library, int inde
   const bool isRoot = std::strcmp(e.Name(), "root") == 0;
   if (isRoot) {
     // BTCPP_format and main_tree_to_execute first, then the other attributes as they came.
-    if (const char* f = e.Attribute("BTCPP_format")) out += xmlAttribute("BTCPP_format", f);
-    if (const char* m = e.Attribute("main_tree_to_execute")) out += xmlAttribute("main_tree_to_execute", m);
+    if (const char* f = e.Attribute("BTCPP_format")) out += bt::xmlAttribute("BTCPP_format", f);
+    if (const char* m = e.Attribute("main_tree_to_execute")) out += bt::xmlAttribute("main_tree_to_execute", m);
     for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next())
       if (std::strcmp(a->Name(), "BTCPP_format") != 0 && std::strcmp(a->Name(), "main_tree_to_execute") != 0)
-        out += xmlAttribute(a->Name(), a->Value());
+        out += bt::xmlAttribute(a->Name(), a->Value());
   } else {
     // name, ID, arg0..argN, then anything else in input order.
-    if (const char* id = e.Attribute("ID")) out += xmlAttribute("ID", id);
-    if (const char* name = e.Attribute("name")) out += xmlAttribute("name", name);
+    if (const char* id = e.Attribute("ID")) out += bt::xmlAttribute("ID", id);
+    if (const char* name = e.Attribute("name")) out += bt::xmlAttribute("name", name);
     const auto types = argTypes(e, library);
     std::size_t count = 0;  // arg0..arg(count-1) are present
     for (;; ++count) {
       const std::string key = "arg" + std::to_string(count);
       const char* v = e.Attribute(key.c_str());
       if (!v) break;
-      out += xmlAttribute(key, canonicalValue(v, count < types.size() ? &types[count] : nullptr));
+      out += bt::xmlAttribute(key, canonicalValue(v, count < types.size() ? &types[count] : nullptr));
     }
     for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
       const std::string_view n = a->Name();
       const bool written = n == "ID" || n == "name" || argIndex(n) < static_cast<long>(count);
-      if (!written) out += xmlAttribute(n, a->Value());
+      if (!written) out += bt::xmlAttribute(n, a->Value());
     }
   }
   bool hasChildren = false;

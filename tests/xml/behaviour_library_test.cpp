@@ -347,3 +347,21 @@ TEST(BehaviourLibraryTest, ARefusedFileAddsNothing) {
 
 }  // namespace
 }  // namespace swarmbt
+
+namespace swarmbt::xml {
+namespace {
+
+TEST(PlaceholderTest, OnlyDollarArgNIsAPlaceholder) {
+  EXPECT_EQ(placeholderIndex("$arg0"), 0);
+  EXPECT_EQ(placeholderIndex("$arg12"), 12);
+  for (const char* text : {"$arg", "$argument", "$arg1x", "arg0", "{vvote}", "$ARG0", "", "$arg99999999999"})
+    EXPECT_EQ(placeholderIndex(text), -1) << text;
+  const std::vector<std::string> args{"2.500", "{sn}"};
+  EXPECT_EQ(substitutePlaceholder("$arg1", &args), "{sn}");
+  EXPECT_EQ(substitutePlaceholder("$arg2", &args), "$arg2");  // no such argument: as written
+  EXPECT_EQ(substitutePlaceholder("$arg0", nullptr), "$arg0");
+  EXPECT_EQ(substitutePlaceholder("-5.000", &args), "-5.000");
+}
+
+}  // namespace
+}  // namespace swarmbt::xml

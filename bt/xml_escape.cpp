@@ -1,6 +1,6 @@
-#include "xml/escape.h"
+#include "bt/xml_escape.h"
 
-namespace swarmbt::xml {
+namespace swarmbt::bt {
 
 std::string escapeXml(std::string_view text) {
   std::string out;
@@ -21,4 +21,4 @@ std::string xmlAttribute(std::string_view name, std::string_view value) {
   return " " + std::string(name) + "=\"" + escapeXml(value) + "\"";
 }
 
-}  // namespace swarmbt::xml
+}  // namespace swarmbt::bt
