@@ -219,14 +219,17 @@ int runEvolve(const EvolveOptions& o) {
     return xml::buildTree(*explorationTree, *library, seed, ignored);
   };
   const auto sharedScenario = std::make_shared<const sim::Scenario>(scenario);
-  const gp::FitnessFunction fitness = [sharedScenario, explore, library](const tinyxml2::XMLElement& controller,
-                                                                         std::uint64_t seed) {
+  const bool task = config.objective == "task";
+  const gp::FitnessFunction fitness = [sharedScenario, explore, library, task](const tinyxml2::XMLElement& controller,
+                                                                               std::uint64_t seed) {
     const sim::ControllerFactory factory = [&controller, &library](std::size_t, std::uint64_t robotSeed) {
       bt::Diagnostics ignored;  // every genome the GP makes builds (tests/gp check this)
       return xml::buildTree(controller, *library, robotSeed, ignored, "genome");
     };
     const sim::Evaluation e = sim::evaluate(*sharedScenario, explore, factory, seed);
-    return gp::FitnessResult{e.fitness, e.normalised};
+    const double delivered = static_cast<double>(e.delivered);
+    // The task objective lies in [0, 1] already: it is its own normalised form.
+    return task ? gp::FitnessResult{e.task, e.task, delivered} : gp::FitnessResult{e.fitness, e.normalised, delivered};
   };
 
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
@@ -236,7 +239,11 @@ int runEvolve(const EvolveOptions& o) {
             << ", " << config.evals << " simulations each (" << duration(scenario.t_explore_s) << " + "
             << duration(scenario.t_sim_s) << " simulated), seed " << config.seed << ", " << threads << " thread"
             << (threads == 1 ? "" : "s") << (config.seed_tree ? ", from a seed tree" : ", from random trees")
-            << (continuing ? ", resuming" : "") << "\n";
+            << (continuing ? ", resuming" : "") << "; objective " << config.objective
+            << (config.validation_top > 0 ? ", best.xml validated on " + std::to_string(config.validation_seeds) +
+                                                " seeds"
+                                          : std::string())
+            << "\n";
 
   const auto start = std::chrono::steady_clock::now();
   int done = 0;
@@ -254,14 +261,22 @@ int runEvolve(const EvolveOptions& o) {
     std::cerr << "evolve: generation " << s.generation << " (" << s.generation + 1 << "/" << config.generations
               << ")  best " << fixed(s.best_fitness)
               << " (" << fixed(s.best_normalised) << ")  mean " << fixed(s.mean_fitness) << " ("
-              << fixed(s.mean_normalised) << ")  size " << s.best_size << "/" << fixed(s.mean_size, 1) << "  c "
-              << fixed(s.parsimony_c, 4) << "  " << fixed(perGeneration, 1) << " s/generation"
+              << fixed(s.mean_normalised) << ")  delivered " << fixed(s.best_delivered, 2)
+              << (s.validation ? "  validated best " + fixed(s.validation_fitness) + ", delivered " +
+                                     fixed(s.validation_delivered, 2)
+                               : std::string())
+              << "  size " << s.best_size << "/" << fixed(s.mean_size, 1) << "  c "
+              << fixed(s.parsimony_c, 4) << "  sims " << s.evaluations + s.validation_evaluations << "  "
+              << fixed(perGeneration, 1) << " s/generation"
               << (left > 0 ? ", about " + duration(perGeneration * left) + " left" : "") << "\n";
     return true;
   };
   const gp::RunOutcome outcome = gp::runEvolution(settings);
   if (!outcome.ok) return fail(outcome.error);
-  if (outcome.first_generation > outcome.last_generation) {
+  if (outcome.budget_reached) {
+    std::cerr << "evolve: " << o.out << " is complete: another generation could take it past its budget of "
+              << config.budget << " simulations (" << outcome.last_generation + 1 << " generations)\n";
+  } else if (outcome.first_generation > outcome.last_generation) {
     std::cerr << "evolve: " << o.out << " is complete (" << outcome.last_generation + 1
               << " generations); give a larger --generations to continue it\n";
   }

@@ -57,10 +57,10 @@ void printText(const sim::Scenario& scenario, const std::vector<sim::Evaluation>
   const std::size_t n = scenario.loads.size();
   for (const sim::Evaluation& e : runs) {
     out << "seed " << e.seed << ": F " << fixed(e.fitness) << "  normalised " << fixed(e.normalised) << "  lifted "
-        << e.lifted << "/" << n << "  delivered " << e.delivered << "/" << n << "\n";
+        << e.lifted << "/" << n << "  delivered " << e.delivered << "/" << n << "  task " << fixed(e.task) << "\n";
     for (const sim::LoadResult& l : e.loads) {
       out << "  load " << l.id << " (" << l.porters << " porters): f1 " << fixed(l.f1) << "  f2 " << fixed(l.f2)
-          << "  f3 " << fixed(l.f3) << "  " << (l.lifted ? "lifted" : "not lifted");
+          << "  f3 " << fixed(l.f3) << "  task " << fixed(l.task) << "  " << (l.lifted ? "lifted" : "not lifted");
       if (l.delivered) out << ", delivered at " << fixed(l.delivered_at_s, 1) << " s";
       out << "\n";
     }
@@ -68,7 +68,7 @@ void printText(const sim::Scenario& scenario, const std::vector<sim::Evaluation>
   const sim::MeanEvaluation m = sim::mean(runs);
   out << "mean of " << runs.size() << " run" << (runs.size() == 1 ? "" : "s") << " (" << scenario.name
       << "): F " << fixed(m.fitness) << "  normalised " << fixed(m.normalised) << "  lifted " << fixed(m.lifted, 2)
-      << "  delivered " << fixed(m.delivered, 2) << "\n";
+      << "  delivered " << fixed(m.delivered, 2) << "  task " << fixed(m.task) << "\n";
   std::cout << out.str();
 }
 
@@ -79,11 +79,11 @@ void printJson(const sim::Scenario& scenario, const std::vector<sim::Evaluation>
     if (static_cast<unsigned char>(c) >= 0x20) s += c;
   }
   s += "\",\"runs\":[";
-  for (std::size_t k = 0; k < runs.size(); ++k) s += (k ? "," : "") + sim::toJson(runs[k]);
+  for (std::size_t k = 0; k < runs.size(); ++k) s += (k ? "," : "") + sim::toJson(runs[k], -1, true);
   const sim::MeanEvaluation m = sim::mean(runs);
   s += "],\"mean\":{\"fitness\":" + sim::formatShortest(m.fitness) + ",\"normalised\":" +
        sim::formatShortest(m.normalised) + ",\"lifted\":" + sim::formatShortest(m.lifted) +
-       ",\"delivered\":" + sim::formatShortest(m.delivered) + "}}\n";
+       ",\"delivered\":" + sim::formatShortest(m.delivered) + ",\"task\":" + sim::formatShortest(m.task) + "}}\n";
   std::cout << s;
 }
 

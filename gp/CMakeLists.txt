@@ -2,5 +2,5 @@
 # operator acts on DOM elements, and the fitness is injected as a function, so this library
 # has no physics (it does not link swarmbt_sim).
 add_library(swarmbt_gp config.cpp crossover.cpp evaluation.cpp frame.cpp generation.cpp genome.cpp
-            initialisation.cpp mutation.cpp primitive_set.cpp run.cpp selection.cpp)
+            initialisation.cpp mutation.cpp primitive_set.cpp run.cpp selection.cpp structure_mutation.cpp validation.cpp)
 target_link_libraries(swarmbt_gp PUBLIC swarmbt_xml Threads::Threads)

@@ -108,6 +108,28 @@ class Attributes {
     }
     into = v;
   }
+  void boolean(const char* name, bool& into) {
+    const char* text = take(name);
+    if (!text) return;
+    const std::string_view s = trim(text);
+    if (s == "true") into = true;
+    else if (s == "false") into = false;
+    else report(std::string(name) + " must be true or false, got \"" + text + "\"");
+  }
+  template <std::size_t N>
+  void choice(const char* name, std::string& into, const char* const (&names)[N]) {
+    const char* text = take(name);
+    if (!text) return;
+    std::string list;
+    for (const char* n : names) {
+      if (trim(text) == n) {
+        into = n;
+        return;
+      }
+      list += (list.empty() ? "" : ", ") + std::string(n);
+    }
+    report(std::string(name) + " must be one of " + list + ", got \"" + text + "\"");
+  }
   void string(const char* name, std::string& into) {
     if (const char* text = take(name)) into = text;
   }
@@ -217,6 +239,7 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
       a.integer("evals", c.evals, 1, 1000000);
       a.integer("threads", c.threads, 0, 4096);
       a.unsigned64("seed", c.seed);
+      a.unsigned64("budget", c.budget);
     } else if (name == "breeding") {
       Attributes a(*e, file, out);
       a.integer("elite", c.elite, 0, 1000000);
@@ -225,6 +248,21 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
       a.real("p_param", c.p_param, 0, 1);
       a.real("p_point", c.p_point, 0, 1);
       a.real("p_subtree", c.p_subtree, 0, 1);
+      a.real("p_insert", c.p_insert, 0, 1);
+      a.real("p_delete", c.p_delete, 0, 1);
+      a.choice("insert", c.insert, kInsertShapes);
+      a.boolean("distinct", c.distinct);
+    } else if (name == "objective") {
+      Attributes a(*e, file, out);
+      a.choice("name", c.objective, kObjectives);
+    } else if (name == "bloat") {
+      Attributes a(*e, file, out);
+      a.choice("parsimony", c.parsimony, kParsimonyMethods);
+      a.integer("max_size", c.max_size, 0, 1000000);
+    } else if (name == "validation") {
+      Attributes a(*e, file, out);
+      a.integer("top", c.validation_top, 0, 1000000);
+      a.integer("seeds", c.validation_seeds, 0, 1000000);
     } else if (name == "depth") {
       Attributes a(*e, file, out);
       a.integer("init_min", c.init_depth_min, 0, 1000);
@@ -280,7 +318,8 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
     } else {
       out.push_back({file, e->GetLineNum(), "/evolution/" + name,
                      "unexpected element <" + name +
-                         "> (expected run, scenario, breeding, depth, primitives, library, seed_tree)"});
+                         "> (expected run, objective, scenario, breeding, bloat, depth, primitives, validation, library, "
+                         "seed_tree)"});
     }
   }
   if (out.size() != before) return std::nullopt;
@@ -298,7 +337,8 @@ bool checkConfig(const GpConfig& c, bt::Diagnostics& out, const std::string& fil
   if (c.elite < 0 || c.elite > c.population)
     report("elite must be in 0..population (" + std::to_string(c.population) + "), got " + std::to_string(c.elite));
   for (const auto& [name, p] : {std::pair{"crossover_fraction", c.crossover_fraction}, {"p_inner", c.p_inner},
-                                {"p_param", c.p_param}, {"p_point", c.p_point}, {"p_subtree", c.p_subtree}})
+                                {"p_param", c.p_param}, {"p_point", c.p_point}, {"p_subtree", c.p_subtree},
+                                {"p_insert", c.p_insert}, {"p_delete", c.p_delete}})
     if (!(p >= 0 && p <= 1)) report(std::string(name) + " must be in [0, 1], got " + xml::formatReal(p));
   if (c.init_depth_min < 0 || c.init_depth_min > c.init_depth_max)
     report("the initial depth range [" + std::to_string(c.init_depth_min) + ", " + std::to_string(c.init_depth_max) +
@@ -307,6 +347,11 @@ bool checkConfig(const GpConfig& c, bt::Diagnostics& out, const std::string& fil
     report("init_max (" + std::to_string(c.init_depth_max) + ") must not exceed the maximum depth max (" +
            std::to_string(c.max_depth) + ")");
   if (c.subtree_depth_max < 0) report("subtree_max must be 0 or more");
+  if (c.max_size < 0) report("max_size must be 0 (no limit) or more");
+  if (c.validation_top < 0 || c.validation_seeds < 0) report("validation top and seeds must be 0 or more");
+  if ((c.validation_top > 0) != (c.validation_seeds > 0))
+    report("validation needs both top and seeds above 0 (or both 0: no validation), got top " +
+           std::to_string(c.validation_top) + " and seeds " + std::to_string(c.validation_seeds));
   if (c.t_sim_s && !(*c.t_sim_s > 0)) report("t_sim must be positive");
   if (c.t_explore_s && !(*c.t_explore_s >= 0)) report("t_explore must not be negative");
   return out.size() == before;
@@ -318,7 +363,8 @@ std::string writeConfigText(const GpConfig& c, const xml::BehaviourLibrary& libr
   s += "<evolution>\n";
   s += "  <run generations=\"" + std::to_string(c.generations) + "\" population=\"" + std::to_string(c.population) +
        "\" evals=\"" + std::to_string(c.evals) + "\" threads=\"" + std::to_string(c.threads) + "\" seed=\"" +
-       std::to_string(c.seed) + "\"/>\n";
+       std::to_string(c.seed) + "\" budget=\"" + std::to_string(c.budget) + "\"/>\n";
+  s += "  <objective name=\"" + c.objective + "\"/>\n";
   s += "  <scenario";
   if (!c.scenario_file.empty()) s += " file=\"" + bt::escapeXml(c.scenario_file) + "\"";
   if (c.t_sim_s) s += " t_sim=\"" + real(*c.t_sim_s) + "\"";
@@ -326,7 +372,9 @@ std::string writeConfigText(const GpConfig& c, const xml::BehaviourLibrary& libr
   s += "/>\n";
   s += "  <breeding elite=\"" + std::to_string(c.elite) + "\" crossover_fraction=\"" + real(c.crossover_fraction) +
        "\" p_inner=\"" + real(c.p_inner) + "\" p_param=\"" + real(c.p_param) + "\" p_point=\"" + real(c.p_point) +
-       "\" p_subtree=\"" + real(c.p_subtree) + "\"/>\n";
+       "\" p_subtree=\"" + real(c.p_subtree) + "\" p_insert=\"" + real(c.p_insert) + "\" p_delete=\"" +
+       real(c.p_delete) + "\" insert=\"" + c.insert + "\" distinct=\"" + (c.distinct ? "true" : "false") + "\"/>\n";
+  s += "  <bloat parsimony=\"" + c.parsimony + "\" max_size=\"" + std::to_string(c.max_size) + "\"/>\n";
   s += "  <depth init_min=\"" + std::to_string(c.init_depth_min) + "\" init_max=\"" + std::to_string(c.init_depth_max) +
        "\" max=\"" + std::to_string(c.max_depth) + "\" subtree_max=\"" + std::to_string(c.subtree_depth_max) + "\"/>\n";
   s += "  <primitives max_children=\"" + std::to_string(c.primitives.max_children) + "\">\n";
@@ -334,6 +382,8 @@ std::string writeConfigText(const GpConfig& c, const xml::BehaviourLibrary& libr
   s += "    <terminals>" + joined(c.primitives.terminals) + "</terminals>\n";
   s += "    <entries>" + joined(c.primitives.entries) + "</entries>\n";
   s += "  </primitives>\n";
+  s += "  <validation top=\"" + std::to_string(c.validation_top) + "\" seeds=\"" +
+       std::to_string(c.validation_seeds) + "\"/>\n";
   for (const auto& l : c.libraries) s += "  <library file=\"" + bt::escapeXml(l) + "\"/>\n";
   if (c.seed_tree) {
     s += "  <seed_tree>\n" + c.seed_tree->text(library, 2) + "  </seed_tree>\n";

@@ -22,6 +22,7 @@ struct GpConfig {
   int evals = 4;              ///< n_evals: simulations per individual and generation
   int threads = 0;            ///< worker threads; 0: one per hardware thread (never changes results)
   std::uint64_t seed = 1;     ///< master seed of the run
+  std::uint64_t budget = 0;   ///< simulations (training + validation) at most; 0: no limit
 
   // <breeding>
   int elite = 3;                     ///< n_elite
@@ -30,6 +31,22 @@ struct GpConfig {
   double p_param = 0.05;             ///< parameter mutation of a crossover offspring
   double p_point = 0.05;             ///< point mutation of a crossover offspring
   double p_subtree = 0.1;            ///< subtree mutation of a crossover offspring
+
+  double p_insert = 0.0;             ///< insertion mutation (structure_mutation.h) of a crossover offspring
+  double p_delete = 0.0;             ///< deletion mutation of a crossover offspring
+  std::string insert = "subtree";    ///< what insertion adds: "subtree" or "rule" (InsertShape)
+  bool distinct = false;             ///< no two offspring of a generation alike (re-mutated until new)
+
+  // <objective>: what the simulator scores (the app maps the name to a fitness function)
+  std::string objective = "thesis";  ///< "thesis" (SPEC §10 F) or "task" (sim/task_objective.h)
+
+  // <bloat>
+  std::string parsimony = "covariant";  ///< "covariant" (eq 5.1/5.2) or "none" (c = 0)
+  int max_size = 0;                     ///< no offspring has more nodes (0: no limit)
+
+  // <validation>: best.xml chosen on seeds the GP never selects on (off when top = 0)
+  int validation_top = 0;     ///< the top few of each generation (by fitness) are re-simulated
+  int validation_seeds = 0;   ///< on this many fixed validation seeds
 
   // <depth> (edges of the evolved subtree; the frame adds one)
   int init_depth_min = 1;     ///< d_min of ramped half-and-half (thesis §10: [1, 5])
@@ -56,6 +73,11 @@ struct GpConfig {
 /// The thesis' §10 setup: Table 9.1 with depths [1, 5], and the primitive set without
 /// Recruitment, RecruiterCount and the entries vrecr, sr.
 GpConfig thesisConfig();
+
+/// The objective and parsimony names a configuration may give.
+inline constexpr const char* kObjectives[] = {"thesis", "task"};
+inline constexpr const char* kParsimonyMethods[] = {"covariant", "none"};
+inline constexpr const char* kInsertShapes[] = {"subtree", "rule"};
 
 /// Reads a configuration file's text. Paths in it (scenario, library, seed tree files) are
 /// resolved against `base_dir` (the config file's folder). Unknown elements or attributes and

@@ -75,13 +75,15 @@ std::uint64_t evaluatePopulation(std::vector<Individual>& population, const Fitn
 
   for (std::size_t i = 0; i < population.size(); ++i) {
     Individual& ind = population[i];
-    double f = 0, n = 0;
+    double f = 0, n = 0, d = 0;
     for (std::size_t k = 0; k < seeds.size(); ++k) {
       f += results[unique_of[i] * seeds.size() + k].fitness;
       n += results[unique_of[i] * seeds.size() + k].normalised;
+      d += results[unique_of[i] * seeds.size() + k].delivered;
     }
     ind.fitness = f / static_cast<double>(seeds.size());
     ind.normalised = n / static_cast<double>(seeds.size());
+    ind.delivered = d / static_cast<double>(seeds.size());
     ind.size = ind.genome.size();
     ind.depth = ind.genome.depth();
   }

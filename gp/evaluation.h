@@ -12,10 +12,11 @@
 
 namespace swarmbt::gp {
 
-/// What one evaluation run gives: the fitness F (SPEC §10) and its normalised form.
+/// What one evaluation run gives: the value of the run's objective, normalised, and deliveries.
 struct FitnessResult {
-  double fitness = 0.0;
-  double normalised = 0.0;
+  double fitness = 0.0;     ///< the objective the run optimises (F, or the task objective)
+  double normalised = 0.0;  ///< its normalised form in [0, 1]
+  double delivered = 0.0;   ///< loads delivered (reported, never selected on)
 };
 
 /// The fitness of a framed controller (ReactiveFallback(Avoidance, evolved), a compact element
@@ -30,6 +31,7 @@ struct Individual {
   std::string origin;       ///< how it was made: random, seed, variant, elite, crossover, reproduction
   double fitness = 0.0;     ///< mean F over the generation's evaluations
   double normalised = 0.0;  ///< mean normalised F
+  double delivered = 0.0;   ///< mean loads delivered per run
   int size = 0;             ///< l: nodes, a behaviour counting one (SPEC §12)
   int depth = 0;            ///< edges of the evolved subtree
 };
@@ -41,7 +43,7 @@ std::vector<std::uint64_t> evaluationSeeds(std::uint64_t master_seed, int genera
 /// Evaluates every individual on every seed, framed, on `threads` threads (0: one per
 /// hardware thread), and sets fitness and normalised to the means over the seeds (summed in
 /// seed order, so the result does not depend on the threads) and size and depth. Individuals
-/// with the same canonical text are simulated once. Returns the number of fitness calls
+/// with the same canonical text are simulated once. `delivered` is averaged likewise. Returns the number of fitness calls
 /// made. An exception thrown by the fitness function, or a non-finite fitness, is rethrown /
 /// thrown (std::runtime_error) after all threads have stopped.
 std::uint64_t evaluatePopulation(std::vector<Individual>& population, const FitnessFunction& fitness,

@@ -28,11 +28,13 @@ std::vector<Individual> initialPopulation(const GpConfig& config, const Primitiv
 /// round(f_crossover·N) crossover offspring of two rank-selected parents, each then mutated
 /// with p_param, p_point and p_subtree (in that order, independently), and the rest copies
 /// of rank-selected individuals (reproduction), all selected from the whole evaluated
-/// generation. Offspring are canonicalised (Genome::canonicalise).
+/// generation. Offspring are canonicalised (Genome::canonicalise). With max_size, a crossover
+/// offspring larger than that is replaced by its first parent; with distinct, an offspring
+/// equal to an earlier one of the same generation is mutated until it differs (seedVariant).
 std::vector<Individual> nextGeneration(const std::vector<Individual>& evaluated, const GpConfig& config,
                                        const PrimitiveSet& set, bt::Rng& rng);
 
-/// c of an evaluated generation (thesis eq 5.2).
-double parsimonyOf(const std::vector<Individual>& evaluated);
+/// c of an evaluated generation (thesis eq 5.2); 0 with the parsimony method "none".
+double parsimonyOf(const std::vector<Individual>& evaluated, const GpConfig& config);
 
 }  // namespace swarmbt::gp

@@ -65,13 +65,13 @@ std::optional<PrimitiveSet> PrimitiveSet::make(const PrimitiveSelection& selecti
         report("terminals: " + name + " is a control node; list it under functions");
         continue;
       }
-      set.terminals_.push_back({name, typesOf(*spec), 0, 0});
+      set.terminals_.push_back({name, typesOf(*spec), 0, 0, spec->kind == nodes::NodeKind::Condition});
     } else if (const xml::Behaviour* b = library.find(name)) {
       if (b->gp == xml::GpUse::Never) {
         report("terminals: behaviour " + name + " is never a GP primitive (it is part of the fixed frame)");
         continue;
       }
-      set.terminals_.push_back({name, b->params, 0, 0});
+      set.terminals_.push_back({name, b->params, 0, 0, b->kind == nodes::NodeKind::Condition});
     } else {
       report("terminals: unknown node or behaviour " + name);
     }

@@ -20,6 +20,7 @@ struct Primitive {
   std::vector<nodes::ArgType> args;   ///< arg0, arg1, ...
   int min_children = 0;               ///< 0 for a terminal
   int max_children = 0;               ///< within the configured limit (4 in the thesis)
+  bool condition = false;             ///< a condition (manifest or behaviour kind), else an action or a function
 
   bool terminal() const { return max_children == 0; }
 };

@@ -67,6 +67,17 @@ std::string individualXml(const Individual& ind, int index, const xml::Behaviour
   return s;
 }
 
+std::string validationAttributes(const Validated& v, const std::string& prefix) {
+  return " " + prefix + "fitness=\"" + exact(v.fitness) + "\" " + prefix + "normalised=\"" + exact(v.normalised) +
+         "\" " + prefix + "delivered=\"" + exact(v.delivered) + "\"";
+}
+
+bool readValidation(const XMLElement& e, const std::string& prefix, Validated& v) {
+  return readDouble(e, (prefix + "fitness").c_str(), v.fitness) &&
+         readDouble(e, (prefix + "normalised").c_str(), v.normalised) &&
+         readDouble(e, (prefix + "delivered").c_str(), v.delivered);
+}
+
 std::optional<Individual> readIndividual(const XMLElement& e, std::string* error) {
   Individual ind;
   if (const char* o = e.Attribute("origin")) ind.origin = o;
@@ -87,30 +98,45 @@ std::string stateXml(const RunState& st, const xml::BehaviourLibrary& library) {
   s += "<!-- swarmbt evolve: what --resume continues from (written after every generation) -->\n";
   s += "<evolution_state version=\"1\" generation=\"" + std::to_string(st.generation) + "\" seed=\"" +
        std::to_string(st.seed) + "\" evaluations=\"" + std::to_string(st.evaluations) + "\" seconds=\"" +
-       exact(st.seconds) + "\">\n";
+       exact(st.seconds) + "\" validation_evaluations=\"" + std::to_string(st.validation_evaluations) + "\">\n";
   for (const auto& row : st.csv_rows) s += "  <row>" + bt::escapeXml(row) + "</row>\n";
   if (st.best) {
     std::string b = individualXml(*st.best, st.best_index, library, true,
-                                  " generation=\"" + std::to_string(st.best_generation) + "\"");
+                                  " generation=\"" + std::to_string(st.best_generation) + "\"" +
+                                      validationAttributes(st.best_validation, "validation_"));
     b.replace(b.find("<individual"), 11, "<best");
     b.replace(b.rfind("</individual>"), 13, "</best>");
     s += b;
   }
   for (std::size_t i = 0; i < st.population.size(); ++i)
     s += individualXml(st.population[i], static_cast<int>(i), library, true);
+  for (const auto& [text, v] : st.validated) {
+    s += "  <validated" + validationAttributes(v, "") + ">\n";
+    std::string error;
+    s += Genome::parse(text, &error)->text(library, 2);
+    s += "  </validated>\n";
+  }
   s += "</evolution_state>\n";
   return s;
 }
 
+std::string seedList(const std::vector<std::uint64_t>& seeds) {
+  std::string text;
+  for (auto s : seeds) text += (text.empty() ? "" : " ") + std::to_string(s);
+  return text;
+}
+
+/// `validation` (the run's validation seeds) is written only when the run validates.
 std::string populationXml(const std::vector<Individual>& pop, int generation, double c,
-                          const std::vector<std::uint64_t>& seeds, const xml::BehaviourLibrary& library) {
-  std::string seedText;
-  for (auto s : seeds) seedText += (seedText.empty() ? "" : " ") + std::to_string(s);
+                          const std::vector<std::uint64_t>& seeds, const std::vector<std::uint64_t>& validation,
+                          const xml::BehaviourLibrary& library) {
+  const std::string seedText = seedList(seeds);
   std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<!-- swarmbt evolve: the genomes of one generation (the evolved part, without the frame), with their mean "
        "fitness over the generation's evaluation seeds; adjusted = fitness - parsimony_c * size -->\n";
   s += "<population generation=\"" + std::to_string(generation) + "\" parsimony_c=\"" + general(c) +
-       "\" seeds=\"" + seedText + "\">\n";
+       "\" seeds=\"" + seedText + "\"" +
+       (validation.empty() ? std::string() : " validation_seeds=\"" + seedList(validation) + "\"") + ">\n";
   for (std::size_t i = 0; i < pop.size(); ++i)
     s += individualXml(pop[i], static_cast<int>(i), library, false,
                        " adjusted=\"" + fixed(pop[i].fitness - c * pop[i].size, 6) + "\"");
@@ -118,14 +144,21 @@ std::string populationXml(const std::vector<Individual>& pop, int generation, do
   return s;
 }
 
-std::string bestXml(const RunState& st, int evals, const xml::BehaviourLibrary& library) {
+std::string bestXml(const RunState& st, int evals, int validation_runs, const xml::BehaviourLibrary& library) {
   xml::TreeDocument doc = framedDocument(st.best->genome, "best.xml");
   const std::string note = " swarmbt evolve: the best controller so far: generation " +
                            std::to_string(st.best_generation) + ", individual " + std::to_string(st.best_index) +
                            ", mean fitness " + fixed(st.best->fitness, 6) + " (normalised " +
                            fixed(st.best->normalised, 6) + ") over " + std::to_string(evals) + " evaluations, " +
                            std::to_string(st.best->size) + (st.best->size == 1 ? " node" : " nodes") +
-                           " without the frame ";
+                           " without the frame" +
+                           (validation_runs == 0
+                                ? std::string()
+                                : "; on the " + std::to_string(validation_runs) + " validation runs: fitness " +
+                                      fixed(st.best_validation.fitness, 6) + " (normalised " +
+                                      fixed(st.best_validation.normalised, 6) + "), " +
+                                      fixed(st.best_validation.delivered, 3) + " loads delivered per run") +
+                           " ";
   doc.dom().InsertFirstChild(doc.dom().NewComment(note.c_str()));
   return xml::writeCanonical(doc, library);
 }
@@ -153,7 +186,11 @@ std::string csvRow(const GenerationSummary& s) {
   return std::to_string(s.generation) + "," + fixed(s.best_fitness, 6) + "," + fixed(s.best_normalised, 6) + "," +
          fixed(s.mean_fitness, 6) + "," + fixed(s.mean_normalised, 6) + "," + std::to_string(s.best_size) + "," +
          fixed(s.mean_size, 3) + "," + general(s.parsimony_c) + "," + std::to_string(s.evaluations) + "," +
-         fixed(s.seconds, 3);
+         fixed(s.seconds, 3) + "," + fixed(s.best_delivered, 3) + "," +
+         (s.validation ? fixed(s.validation_fitness, 6) + "," + fixed(s.validation_normalised, 6) + "," +
+                             fixed(s.validation_delivered, 3)
+                       : std::string(",,")) +
+         "," + std::to_string(s.validation_evaluations);
 }
 
 std::string populationFileName(int generation) {
@@ -167,7 +204,8 @@ bool runExists(const std::string& dir) {
   return fs::exists(fs::path(dir) / "config.xml", ec) || fs::exists(fs::path(dir) / "state.xml", ec);
 }
 
-std::optional<RunState> readRunState(const std::string& dir, const xml::BehaviourLibrary&, std::string* error) {
+std::optional<RunState> readRunState(const std::string& dir, const xml::BehaviourLibrary& library,
+                                     std::string* error) {
   const std::string path = (fs::path(dir) / "state.xml").string();
   std::error_code ec;
   if (!fs::exists(path, ec)) {
@@ -193,12 +231,19 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
   };
   if (!root || std::strcmp(root->Name(), "evolution_state") != 0) return bad("not an <evolution_state> file");
   if (!readInt(*root, "generation", st.generation) || !readInt(*root, "seed", st.seed) ||
-      !readInt(*root, "evaluations", st.evaluations) || !readDouble(*root, "seconds", st.seconds))
+      !readInt(*root, "evaluations", st.evaluations) || !readDouble(*root, "seconds", st.seconds) ||
+      (root->Attribute("validation_evaluations") && !readInt(*root, "validation_evaluations", st.validation_evaluations)))
     return bad("malformed <evolution_state> attributes");
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string name = e->Name();
     if (name == "row") {
       st.csv_rows.emplace_back(e->GetText() ? e->GetText() : "");
+    } else if (name == "validated") {
+      Validated v;
+      const XMLElement* top = e->FirstChildElement();
+      if (!readValidation(*e, "", v) || !top || top->NextSiblingElement())
+        return bad("line " + std::to_string(e->GetLineNum()) + ": a malformed <validated>");
+      st.validated[Genome(*top).text(library)] = v;
     } else if (name == "best" || name == "individual") {
       std::string why2;
       auto ind = readIndividual(*e, &why2);
@@ -206,6 +251,8 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
       if (name == "best") {
         if (!readInt(*e, "generation", st.best_generation) || !readInt(*e, "index", st.best_index))
           return bad("malformed <best>");
+        if (e->Attribute("validation_fitness") && !readValidation(*e, "validation_", st.best_validation))
+          return bad("malformed <best> validation figures");
         st.best = std::move(*ind);
       } else {
         st.population.push_back(std::move(*ind));
@@ -268,14 +315,25 @@ RunOutcome runEvolution(const RunSettings& s) {
     // Files of a generation that was interrupted before its state was saved are rewritten
     // below with the same content; the table and best.xml go back to the saved state now.
     write("generations.csv", csvText(st.csv_rows));
-    if (st.best) write("best.xml", bestXml(st, config.evals, library));
+    if (st.best) write("best.xml", bestXml(st, config.evals, config.validation_seeds, library));
 
+    const bool validating = config.validation_top > 0;
+    const std::vector<std::uint64_t> validation_seeds = validationSeeds(config.seed, config.validation_seeds);
     outcome.first_generation = st.generation + 1;
     outcome.last_generation = st.generation;
     const auto start = std::chrono::steady_clock::now();
     const double seconds_before = st.seconds;
     std::vector<Individual> population = std::move(st.population);
     for (int g = st.generation + 1; g < config.generations; ++g) {
+      if (config.budget > 0) {
+        const int validated = validating ? config.validation_top + (g == 0 && config.seed_tree ? 1 : 0) : 0;
+        const std::uint64_t most = static_cast<std::uint64_t>(config.population) * static_cast<std::uint64_t>(config.evals) +
+                                   static_cast<std::uint64_t>(validated) * static_cast<std::uint64_t>(config.validation_seeds);
+        if (st.evaluations + st.validation_evaluations + most > config.budget) {
+          outcome.budget_reached = true;
+          break;
+        }
+      }
       if (g == 0) {
         bt::Rng rng(initialisationSeed(config.seed));
         population = initialPopulation(config, set, rng);
@@ -284,6 +342,9 @@ RunOutcome runEvolution(const RunSettings& s) {
         population = nextGeneration(population, config, set, rng);
       }
       const std::vector<std::uint64_t> seeds = evaluationSeeds(config.seed, g, config.evals);
+      if (validating && overlaps(seeds, validation_seeds))
+        return fail("generation " + std::to_string(g) + "'s evaluation seeds include a validation seed; "
+                    "choose another --seed");
       st.evaluations += evaluatePopulation(population, s.fitness, seeds, config.threads, library);
 
       GenerationSummary sum;
@@ -303,23 +364,48 @@ RunOutcome runEvolution(const RunSettings& s) {
       sum.best_fitness = population[best].fitness;
       sum.best_normalised = population[best].normalised;
       sum.best_size = population[best].size;
-      sum.parsimony_c = parsimonyOf(population);
+      sum.parsimony_c = parsimonyOf(population, config);
+      sum.best_delivered = population[best].delivered;
       sum.evaluations = st.evaluations;
-      sum.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-      const bool improved = !st.best || population[best].fitness > st.best->fitness;
-      if (improved) {
-        st.best = population[best];
+      bool improved = false;
+      auto take = [&](std::size_t i) {
+        improved = true;
+        st.best = population[i];
         st.best_generation = g;
-        st.best_index = static_cast<int>(best);
+        st.best_index = static_cast<int>(i);
+      };
+      if (validating) {
+        // The seed tree of a seeded run is always validated, so best.xml is never worse than it
+        // on the validation seeds.
+        std::vector<std::size_t> always;
+        if (g == 0 && config.seed_tree) always.push_back(0);
+        const auto candidates = validationCandidates(population, config.validation_top, always, library);
+        st.validation_evaluations +=
+            validate(population, candidates, st.validated, s.fitness, validation_seeds, config.threads, library);
+        for (std::size_t i : candidates) {
+          const Validated& v = st.validated.at(population[i].genome.text(library));
+          if (!st.best || v.fitness > st.best_validation.fitness) {
+            take(i);
+            st.best_validation = v;
+          }
+        }
+        sum.validation = true;
+        sum.validation_fitness = st.best_validation.fitness;
+        sum.validation_normalised = st.best_validation.normalised;
+        sum.validation_delivered = st.best_validation.delivered;
+      } else if (!st.best || population[best].fitness > st.best->fitness) {
+        take(best);
       }
+      sum.validation_evaluations = st.validation_evaluations;
+      sum.seconds = seconds_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       st.csv_rows.push_back(csvRow(sum));
       st.seconds = sum.seconds;
 
       // The order makes every kill point safe: state.xml, written last, says which generation
       // is complete; everything before it is rewritten identically on resume.
-      write(populationFileName(g), populationXml(population, g, sum.parsimony_c, seeds, library));
-      if (improved) write("best.xml", bestXml(st, config.evals, library));
+      write(populationFileName(g), populationXml(population, g, sum.parsimony_c, seeds, validation_seeds, library));
+      if (improved) write("best.xml", bestXml(st, config.evals, config.validation_seeds, library));
       write("generations.csv", csvText(st.csv_rows));
       st.generation = g;
       st.population = population;

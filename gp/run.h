@@ -8,6 +8,7 @@
 #include "gp/config.h"
 #include "gp/evaluation.h"
 #include "gp/primitive_set.h"
+#include "gp/validation.h"
 
 namespace swarmbt::gp {
 
@@ -23,13 +24,21 @@ struct GenerationSummary {
   double parsimony_c = 0;      ///< c of this generation (guides the breeding of the next one)
   std::uint64_t evaluations = 0;  ///< fitness calls of the run so far (simulations)
   double seconds = 0;          ///< wall time of the run so far, over all sessions
+  double best_delivered = 0;   ///< mean loads delivered per run of the generation's best
+  bool validation = false;     ///< whether the run validates (the fields below are set)
+  double validation_fitness = 0;     ///< the best so far (best.xml) on the validation seeds
+  double validation_normalised = 0;
+  double validation_delivered = 0;
+  std::uint64_t validation_evaluations = 0;  ///< validation simulations of the run so far
 };
 
 /// The header line of generations.csv (without the newline).
 inline constexpr const char* kGenerationsCsvHeader =
     "generation,best_fitness,best_normalised,mean_fitness,mean_normalised,best_size,mean_size,parsimony_c,"
-    "evaluations,seconds";
-/// One data line of generations.csv (without the newline).
+    "evaluations,seconds,best_delivered,validation_fitness,validation_normalised,validation_delivered,"
+    "validation_evaluations";
+/// One data line of generations.csv (without the newline); without validation the three
+/// validation figures are empty.
 std::string csvRow(const GenerationSummary& summary);
 
 /// What the output folder's state.xml holds: everything needed to continue after the last
@@ -40,10 +49,14 @@ struct RunState {
   std::uint64_t evaluations = 0;
   double seconds = 0;
   std::vector<Individual> population;  ///< generation `generation`, evaluated
-  std::optional<Individual> best;      ///< the best individual so far (highest mean F)
+  std::optional<Individual> best;      ///< the best so far: highest validation fitness, or, without
+                                       ///< validation, highest mean fitness of its generation
   int best_generation = -1;
   int best_index = -1;
   std::vector<std::string> csv_rows;   ///< generations.csv lines 0..generation
+  std::uint64_t validation_evaluations = 0;
+  ValidationRecord validated;          ///< every genome validated so far
+  Validated best_validation;           ///< best's validation figures (with validation)
 };
 
 /// Reads DIR/state.xml; nullopt when there is none; an error message when it is unreadable.
@@ -72,6 +85,7 @@ struct RunOutcome {
   std::string error;             ///< why not, one line
   int first_generation = 0;      ///< the first generation this session computed
   int last_generation = -1;      ///< the last completed generation
+  bool budget_reached = false;   ///< stopped before a generation that could exceed the budget
 };
 
 /// Runs (or continues) an evolution into the output folder, generation by generation (thesis
@@ -80,7 +94,9 @@ struct RunOutcome {
 /// state.xml, each atomically. state.xml is the commit point: a run killed at any moment
 /// resumes from the last state.xml, redoing at most one generation, and gives exactly the
 /// files of an uninterrupted run (the seconds column aside). Without `resume`, a folder that
-/// already holds a run is an error.
+/// already holds a run is an error. With a budget, the run ends before the first generation
+/// whose simulations (N · n_evals, plus top · seeds validation runs) could take the run's total
+/// past it.
 RunOutcome runEvolution(const RunSettings& settings);
 
 }  // namespace swarmbt::gp

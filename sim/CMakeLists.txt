@@ -1,6 +1,6 @@
 # The collective-transport simulator (SPEC §7–§11): Box2D world, sensing, messages,
 # negotiation, fitness, scenario files, traces. Depends on bt/nodes, not on XML trees.
 add_library(swarmbt_sim evaluation.cpp kinematics.cpp load_geometry.cpp number_format.cpp scenario.cpp
-            trace.cpp world.cpp world_sensing.cpp)
+            task_objective.cpp trace.cpp world.cpp world_sensing.cpp)
 target_link_libraries(swarmbt_sim PUBLIC swarmbt_nodes swarmbt_bt PRIVATE box2d::box2d Eigen3::Eigen
                       tinyxml2::tinyxml2 Threads::Threads)

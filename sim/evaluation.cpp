@@ -8,6 +8,7 @@
 #include "bt/random.h"
 #include "sim/constants.h"
 #include "sim/number_format.h"
+#include "sim/task_objective.h"
 #include "sim/trace.h"
 #include "sim/world.h"
 
@@ -39,6 +40,13 @@ Evaluation fitnessOf(const World& world, std::uint64_t seed) {
     r.f1 = (r.x_final_m - r.x_initial_m) / (r.t_life_s * kRobotSpeedMax_mps);
     r.f2 = r.lifted ? 0.0 : -1.0;
     r.f3 = r.t_cover_s / r.t_life_s;
+    r.nest_gap_initial_m = nestGap_m(world.scenario(), l.position_initial_m);
+    r.nest_gap_final_m = nestGap_m(world.scenario(), l.position_m);
+    r.progress = r.nest_gap_initial_m > 0
+                     ? std::clamp(1.0 - r.nest_gap_final_m / r.nest_gap_initial_m, 0.0, 1.0)
+                     : 1.0;
+    r.task = loadTaskScore(r, static_cast<double>(world.scenario().controlSteps()) / kControlRate_hz);
+    e.task += r.task;
     e.fitness += r.f1 + r.f2 + r.f3;
     e.lifted += r.lifted ? 1 : 0;
     e.delivered += r.delivered ? 1 : 0;
@@ -46,6 +54,7 @@ Evaluation fitnessOf(const World& world, std::uint64_t seed) {
   }
   const double n = static_cast<double>(e.loads.size());
   e.normalised = n > 0 ? (e.fitness + n) / (3.0 * n) : 0.0;
+  e.task = n > 0 ? e.task / n : 0.0;
   return e;
 }
 
@@ -114,20 +123,23 @@ MeanEvaluation mean(std::span<const Evaluation> runs) {
     m.normalised += e.normalised;
     m.lifted += e.lifted;
     m.delivered += e.delivered;
+    m.task += e.task;
   }
   const double k = static_cast<double>(runs.size());
   m.fitness /= k;
   m.normalised /= k;
   m.lifted /= k;
   m.delivered /= k;
+  m.task /= k;
   return m;
 }
 
-std::string toJson(const Evaluation& e, int decimals) {
+std::string toJson(const Evaluation& e, int decimals, bool with_task) {
   auto num = [decimals](double v) { return decimals < 0 ? formatShortest(v) : formatRounded(v, decimals); };
   std::string s = "{\"seed\":" + std::to_string(e.seed) + ",\"fitness\":" + num(e.fitness) +
                   ",\"normalised\":" + num(e.normalised) + ",\"lifted\":" + std::to_string(e.lifted) +
-                  ",\"delivered\":" + std::to_string(e.delivered) + ",\"loads\":[";
+                  ",\"delivered\":" + std::to_string(e.delivered) + (with_task ? ",\"task\":" + num(e.task) : std::string()) +
+                  ",\"loads\":[";
   for (std::size_t k = 0; k < e.loads.size(); ++k) {
     const LoadResult& l = e.loads[k];
     if (k) s += ",";
@@ -136,7 +148,8 @@ std::string toJson(const Evaluation& e, int decimals) {
          ",\"delivered\":" + (l.delivered ? "true" : "false") +
          ",\"delivered_at\":" + (l.delivered ? num(l.delivered_at_s) : std::string("null")) +
          ",\"t_cover\":" + num(l.t_cover_s) + ",\"x_initial\":" + num(l.x_initial_m) +
-         ",\"x_final\":" + num(l.x_final_m) + "}";
+         ",\"x_final\":" + num(l.x_final_m) +
+         (with_task ? ",\"progress\":" + num(l.progress) + ",\"task\":" + num(l.task) : std::string()) + "}";
   }
   s += "]}";
   return s;

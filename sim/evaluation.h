@@ -34,6 +34,10 @@ struct LoadResult {
   double t_life_s = 0;        ///< delivered_at_s, else t_sim
   double t_cover_s = 0;       ///< mean over the lifting points of the time a robot was under it
   double x_initial_m = 0, x_final_m = 0;
+  double nest_gap_initial_m = 0;  ///< nestGap_m of the centre at the start of the scoring
+  double nest_gap_final_m = 0;    ///< the same now (at the delivery, for a delivered load)
+  double progress = 0;            ///< 1 − final/initial gap, in [0, 1] (1 if it started in the nest zone)
+  double task = 0;                ///< this load's share of the task objective (sim/task_objective.h)
 };
 
 /// The outcome of one run.
@@ -43,6 +47,7 @@ struct Evaluation {
   double normalised = 0;  ///< (F + n) / (3n), in [0, 1]
   int lifted = 0;         ///< loads ever lifted
   int delivered = 0;      ///< loads delivered
+  double task = 0;        ///< the task objective: the mean of the loads' task scores, in [0, 1]
   std::vector<LoadResult> loads;  ///< in id order
 };
 
@@ -72,15 +77,17 @@ std::vector<Evaluation> evaluateMany(const Scenario& scenario, const ControllerF
                                      const ControllerFactory& controller, std::span<const std::uint64_t> seeds,
                                      unsigned threads = 1, const Progress& progress = {});
 
-/// The mean of several runs: fitness, normalised, lifted and delivered averaged; loads empty.
+/// The mean of several runs: fitness, normalised, lifted, delivered and task averaged.
 struct MeanEvaluation {
-  double fitness = 0, normalised = 0, lifted = 0, delivered = 0;
+  double fitness = 0, normalised = 0, lifted = 0, delivered = 0, task = 0;
 };
 MeanEvaluation mean(std::span<const Evaluation> runs);
 
 /// One run as a JSON object (the shape of `swarmbt simulate --json`'s runs, and the trace
 /// summary's fields): {"seed":1,"fitness":F,"normalised":x,"lifted":n,"delivered":n,"loads":[...]}.
-/// `decimals` < 0 writes the shortest exact form of every number, else rounds.
-std::string toJson(const Evaluation& evaluation, int decimals = -1);
+/// `decimals` < 0 writes the shortest exact form of every number, else rounds. `with_task` adds
+/// the task objective: "task" after "delivered", and "progress" and "task" at the end of each
+/// load (the trace summary leaves them out).
+std::string toJson(const Evaluation& evaluation, int decimals = -1, bool with_task = false);
 
 }  // namespace swarmbt::sim

@@ -155,6 +155,7 @@ void World::build(const std::vector<RobotPlacement>& placements) {
     l.state.position_m = {spec.x_m, spec.y_m};
     l.state.angle_rad = spec.angle_rad;
     l.state.x_initial_m = spec.x_m;
+    l.state.position_initial_m = l.state.position_m;
     l.state.cover_s.assign(static_cast<std::size_t>(spec.porters), 0.0);
     l.coverSteps.assign(static_cast<std::size_t>(spec.porters), 0);
     b2BodyDef bd;
@@ -392,6 +393,7 @@ void World::beginScoring() {
   scoreStart_ = steps_;
   for (Load& l : loads_) {
     l.state.x_initial_m = l.state.position_m.x;
+    l.state.position_initial_m = l.state.position_m;
     std::fill(l.state.cover_s.begin(), l.state.cover_s.end(), 0.0);
     std::fill(l.coverSteps.begin(), l.coverSteps.end(), 0);
     l.state.lifted = l.state.status == LoadStatus::Carried;

@@ -55,6 +55,7 @@ struct LoadState {
   bool lifted = false;             ///< ever lifted (since the scoring started)
   double delivered_at_s = -1;      ///< controller time of the delivery, or −1
   double x_initial_m = 0;          ///< X at the start of the scoring
+  bt::Vec2 position_initial_m;     ///< centre at the start of the scoring
   std::vector<double> cover_s;     ///< per lifting point: time with a robot under it (scored time)
 };
 

@@ -38,6 +38,15 @@ void expectSame(const gp::GpConfig& a, const gp::GpConfig& b) {
   EXPECT_EQ(a.primitives.entries, b.primitives.entries);
   EXPECT_EQ(a.primitives.max_children, b.primitives.max_children);
   EXPECT_EQ(a.libraries, b.libraries);
+  EXPECT_EQ(a.p_insert, b.p_insert);
+  EXPECT_EQ(a.p_delete, b.p_delete);
+  EXPECT_EQ(a.distinct, b.distinct);
+  EXPECT_EQ(a.insert, b.insert);
+  EXPECT_EQ(a.objective, b.objective);
+  EXPECT_EQ(a.parsimony, b.parsimony);
+  EXPECT_EQ(a.max_size, b.max_size);
+  EXPECT_EQ(a.validation_top, b.validation_top);
+  EXPECT_EQ(a.validation_seeds, b.validation_seeds);
   ASSERT_EQ(a.seed_tree.has_value(), b.seed_tree.has_value());
   if (a.seed_tree) {
     EXPECT_EQ(a.seed_tree->text(library()), b.seed_tree->text(library()));
@@ -92,6 +101,15 @@ TEST(ConfigTest, WrittenFileReadsBackExactly) {
   c.primitives.terminals = {"Stop", "Home", "Pick"};
   c.primitives.max_children = 3;
   c.libraries = {"/tmp/mine.xml"};
+  c.p_insert = 0.25;
+  c.p_delete = 0.125;
+  c.distinct = true;
+  c.insert = "rule";
+  c.objective = "task";
+  c.parsimony = "none";
+  c.max_size = 33;
+  c.validation_top = 2;
+  c.validation_seeds = 7;
   std::string error;
   c.seed_tree = *gp::Genome::parse("<Sequence><Home/><Nest arg0=\"1.000\"/></Sequence>", &error);
   const std::string text = gp::writeConfigText(c, library());
@@ -135,13 +153,49 @@ TEST(ConfigTest, ErrorsNameFileLineElementAndWhatWasExpected) {
                 "c.xml:2: /evolution/run: evals must be an integer in 1..1000000, got \"0\"",
                 "c.xml:3: /evolution/breeding: p_inner must be a number in [0.000, 1.000], got \"1.5\"",
                 "c.xml:3: /evolution/breeding: unknown attribute elitism (expected elite, crossover_fraction, "
-                "p_inner, p_param, p_point, p_subtree)",
-                "c.xml:5: /evolution/mutation: unexpected element <mutation> (expected run, scenario, breeding, "
-                "depth, primitives, library, seed_tree)",
+                "p_inner, p_param, p_point, p_subtree, p_insert, p_delete, insert, distinct)",
+                "c.xml:5: /evolution/mutation: unexpected element <mutation> (expected run, objective, scenario, "
+                "breeding, bloat, depth, primitives, validation, library, seed_tree)",
                 "c.xml:6: /evolution/run: <run> appears twice",
                 "c.xml:7: /evolution/primitives/extras: unexpected element <extras> (expected <functions>, "
                 "<terminals>, <entries>)",
             }));
+}
+
+TEST(ConfigTest, TheObjectiveBloatAndValidationSettingsAreChecked) {
+  const char* text =
+      "<evolution>\n"
+      "  <objective name=\"deliveries\"/>\n"
+      "  <bloat parsimony=\"lexicographic\" max_size=\"-1\"/>\n"
+      "  <breeding distinct=\"yes\" p_insert=\"2\"/>\n"
+      "  <validation top=\"3\"/>\n"
+      "</evolution>\n";
+  bt::Diagnostics out;
+  EXPECT_FALSE(gp::readConfigText(text, "c.xml", "", out));
+  std::vector<std::string> messages;
+  for (const auto& d : out) messages.push_back(d.format());
+  EXPECT_EQ(messages, (std::vector<std::string>{
+                          "c.xml:2: /evolution/objective: name must be one of thesis, task, got \"deliveries\"",
+                          "c.xml:3: /evolution/bloat: parsimony must be one of covariant, none, got \"lexicographic\"",
+                          "c.xml:3: /evolution/bloat: max_size must be an integer in 0..1000000, got \"-1\"",
+                          "c.xml:4: /evolution/breeding: p_insert must be a number in [0.000, 1.000], got \"2\"",
+                          "c.xml:4: /evolution/breeding: distinct must be true or false, got \"yes\"",
+                      }));
+  out.clear();
+  EXPECT_FALSE(gp::readConfigText("<evolution><validation top=\"3\"/></evolution>", "c.xml", "", out));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].format(),
+            "c.xml: validation needs both top and seeds above 0 (or both 0: no validation), got top 3 and seeds 0");
+  // Left out, each is the thesis' choice: the objective F, covariant parsimony, no validation.
+  out.clear();
+  const auto c = gp::readConfigText("<evolution/>", "c.xml", "", out);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->objective, "thesis");
+  EXPECT_EQ(c->parsimony, "covariant");
+  EXPECT_EQ(c->max_size, 0);
+  EXPECT_EQ(c->validation_top, 0);
+  EXPECT_FALSE(c->distinct);
+  EXPECT_EQ(c->p_insert, 0.0);
 }
 
 TEST(ConfigTest, InconsistentNumbersAreReported) {

@@ -65,7 +65,7 @@ pid_t spawnEvolve(const std::vector<std::string>& args) {
 }
 
 std::string csvWithoutSeconds(const fs::path& dir) {
-  return std::regex_replace(readFile(dir / "generations.csv"), std::regex(",[0-9.]+\n"), ",\n");
+  return test_support::withoutSecondsColumn(readFile(dir / "generations.csv"));
 }
 
 bool complete(const fs::path& dir, int generations) {
@@ -96,7 +96,7 @@ TEST(EvolveCommandTest, WritesACompleteRunFolder) {
   EXPECT_FALSE(fs::exists(dir / "population/gen-0004.xml"));
   // The effective configuration: flags over the file, the scenario copied into the folder.
   const std::string config = readFile(dir / "config.xml");
-  EXPECT_NE(config.find("<run generations=\"4\" population=\"8\" evals=\"2\" threads=\"1\" seed=\"3\"/>"),
+  EXPECT_NE(config.find("<run generations=\"4\" population=\"8\" evals=\"2\" threads=\"1\" seed=\"3\" budget=\"0\"/>"),
             std::string::npos)
       << config;
   EXPECT_NE(config.find("<scenario file=\"scenario.xml\" t_sim=\"12.000\" t_explore=\"1.000\"/>"), std::string::npos)
@@ -159,9 +159,9 @@ TEST(EvolveCommandTest, ResumeExtendsARunAndRefusesChangedParameters) {
   EXPECT_EQ(changed.status, 1);
   EXPECT_EQ(changed.err, "swarmbt evolve: the run in " + extended.string() +
                              " was made with other options: they give <run generations=\"6\" population=\"9\" "
-                             "evals=\"4\" threads=\"1\" seed=\"1\"/> where " +
+                             "evals=\"4\" threads=\"1\" seed=\"1\" budget=\"0\"/> where " +
                              (extended / "config.xml").string() +
-                             " has <run generations=\"6\" population=\"8\" evals=\"2\" threads=\"1\" seed=\"3\"/>; "
+                             " has <run generations=\"6\" population=\"8\" evals=\"2\" threads=\"1\" seed=\"3\" budget=\"0\"/>; "
                              "resume with the options that started it, or with --out and --resume alone\n");
   const Result sameOptions =
       evolve("--config " + kData + "/tiny.xml --out " + extended.string() + " --resume --generations 7");

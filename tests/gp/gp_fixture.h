@@ -58,7 +58,23 @@ inline gp::FitnessResult stubFitness(const tinyxml2::XMLElement& controller, std
   bt::Rng rng(h ^ seed);
   const double f = 0.4 * countElements(controller, "Position") + 0.3 * countElements(controller, "Home") +
                    0.2 * countElements(controller, "Attraction") - 0.02 * countAll(controller) + 0.5 * rng.uniform();
-  return {f, (f + 3.0) / 9.0};
+  return {f, (f + 3.0) / 9.0, countElements(controller, "Home") > 0 ? 1.0 : 0.0};
+}
+
+/// A generations.csv text (or state.xml's <row>s) with the seconds column (the 10th) blanked.
+inline std::string withoutSecondsColumn(const std::string& text) {
+  std::string out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::size_t from = 0;
+    for (int commas = 0; commas < 9 && from != std::string::npos; ++commas) from = line.find(',', from == 0 ? 0 : from + 1);
+    if (from != std::string::npos) {
+      const std::size_t to = line.find_first_of(",<", from + 1);
+      line.erase(from + 1, (to == std::string::npos ? line.size() : to) - from - 1);
+    }
+    out += line + "\n";
+  }
+  return out;
 }
 
 inline std::string readFile(const std::filesystem::path& p) {

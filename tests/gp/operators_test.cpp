@@ -12,6 +12,7 @@
 #include "gp/frame.h"
 #include "gp/initialisation.h"
 #include "gp/mutation.h"
+#include "gp/structure_mutation.h"
 #include "gp_fixture.h"
 #include "nodes/manifest.h"
 #include "xml/builder.h"
@@ -304,19 +305,21 @@ void stress(std::uint64_t seed, int init_min, int init_max, int max_depth) {
   bt::Rng rng(seed);
   std::vector<Genome> pool = gp::rampedHalfAndHalf(set, 16, init_min, init_max, rng);
   for (const Genome& g : pool) ASSERT_EQ(violation(g, set, max_depth), "") << g.text(library());
-  int counts[4] = {0, 0, 0, 0};
+  int counts[6] = {0, 0, 0, 0, 0, 0};
   for (int op = 0; op < 2500; ++op) {
     const auto i = static_cast<std::size_t>(rng.uniformInt(0, 15));
     const auto j = static_cast<std::size_t>(rng.uniformInt(0, 15));
     const std::string parentA = pool[i].text(library()), parentB = pool[j].text(library());
     Genome child;
-    const auto kind = rng.uniformInt(0, 3);
+    const auto kind = rng.uniformInt(0, 5);
     ++counts[kind];
     switch (kind) {
       case 0: child = gp::crossover(pool[i], pool[j], 0.9, max_depth, rng); break;
       case 1: child = pool[i], gp::mutatePoint(child, set, rng); break;
       case 2: child = pool[i], gp::mutateSubtree(child, set, 2, max_depth, rng); break;
-      default: child = pool[i], gp::mutateParameters(child, set, rng); break;
+      case 3: child = pool[i], gp::mutateParameters(child, set, rng); break;
+      case 4: child = pool[i], gp::mutateInsert(child, set, 2, max_depth, rng); break;
+      default: child = pool[i], gp::mutateDelete(child, set, rng); break;
     }
     ASSERT_EQ(violation(child, set, max_depth), "") << "seed " << seed << " op " << op << " kind " << kind << "\n"
                                                     << child.text(library());
@@ -324,7 +327,99 @@ void stress(std::uint64_t seed, int init_min, int init_max, int max_depth) {
     ASSERT_EQ(pool[j].text(library()), parentB);
     pool[static_cast<std::size_t>(rng.uniformInt(0, 15))] = std::move(child);
   }
-  for (int k = 0; k < 4; ++k) EXPECT_GT(counts[k], 500);
+  for (int k = 0; k < 6; ++k) EXPECT_GT(counts[k], 300);
+}
+
+/// The children counts of every node, in pre-order.
+std::vector<int> shape(Genome& g) {
+  std::vector<int> out;
+  for (const auto& n : gp::listNodes(g.top())) out.push_back(n.children);
+  return out;
+}
+
+TEST(StructureMutationTest, InsertionAddsOneNewBranchToANodeWithRoom) {
+  const gp::PrimitiveSet& set = thesisSet();
+  bt::Rng rng(5);
+  int grewFallback = 0, grewSequence = 0;
+  for (int k = 0; k < 200; ++k) {
+    Genome g = parsed("<ReactiveFallback><ReactiveSequence><Nest arg0=\"1.000\"/><Home/></ReactiveSequence>"
+                      "<Position/></ReactiveFallback>");
+    ASSERT_TRUE(gp::mutateInsert(g, set, 1, 10, rng));
+    const std::vector<int> s = shape(g);
+    // The top (2 children) or the sequence (2 children) has one more; the old nodes are kept in order.
+    if (s[0] == 3) ++grewFallback;
+    else if (s[1] == 3) ++grewSequence;
+    else FAIL() << g.text(library());
+    EXPECT_LE(g.size(), 5 + 5);  // a new subtree of at most 1 edge: a node and at most 4 children
+    EXPECT_EQ(violation(g, set, 10), "");
+  }
+  EXPECT_GT(grewFallback, 50);
+  EXPECT_GT(grewSequence, 50);
+}
+
+TEST(StructureMutationTest, InsertionIntoALeafOrAFullTreeWrapsIt) {
+  const gp::PrimitiveSet& set = thesisSet();
+  bt::Rng rng(6);
+  Genome leaf = parsed("<Home/>");
+  ASSERT_TRUE(gp::mutateInsert(leaf, set, 0, 10, rng));
+  ASSERT_EQ(leaf.size(), 3);  // a new two-child control node over the old leaf and a new leaf
+  EXPECT_EQ(shape(leaf)[0], 2);
+  const std::string text = leaf.text(library());
+  EXPECT_NE(text.find("<Home/>"), std::string::npos) << text;
+  // A leaf at the depth limit cannot be wrapped.
+  Genome tight = parsed("<Home/>");
+  EXPECT_FALSE(gp::mutateInsert(tight, set, 2, 0, rng));
+  EXPECT_EQ(tight.text(library()), "<Home/>\n");
+}
+
+TEST(StructureMutationTest, RuleInsertionAddsASequenceOfAConditionAndAnAction) {
+  const gp::PrimitiveSet& set = thesisSet();
+  bt::Rng rng(8);
+  std::set<std::string> conditions, actions;
+  for (int k = 0; k < 300; ++k) {
+    Genome g = parsed("<ReactiveFallback><Position/><Exploration/></ReactiveFallback>");
+    ASSERT_TRUE(gp::mutateInsert(g, set, 2, 10, rng, gp::InsertShape::Rule));
+    ASSERT_EQ(g.size(), 6) << g.text(library());
+    ASSERT_EQ(shape(g)[0], 3) << g.text(library());
+    const auto nodes = gp::listNodes(g.top());
+    const tinyxml2::XMLElement* rule = nullptr;
+    for (const auto& n : nodes)
+      if (n.children == 2 && n.depth == 1) rule = n.element;
+    ASSERT_NE(rule, nullptr);
+    const std::string top = rule->Name();
+    EXPECT_TRUE(top == "ReactiveSequence" || top == "Sequence") << top;
+    const std::string c = rule->FirstChildElement()->Name(), a = rule->LastChildElement()->Name();
+    const gp::Primitive* cp = findPrimitive(set, c);
+    const gp::Primitive* ap = findPrimitive(set, a);
+    ASSERT_TRUE(cp && ap);
+    EXPECT_TRUE(cp->condition) << c;
+    EXPECT_FALSE(ap->condition) << a;
+    EXPECT_TRUE(ap->terminal()) << a;
+    conditions.insert(c), actions.insert(a);
+    EXPECT_EQ(violation(g, set, 10), "");
+  }
+  // Every condition and action of the thesis set turns up: 10 conditions (Ifprob, Ifsect,
+  // AlwaysSuccess, AlwaysFailure, NeighbourCount, FixedProbability, Porter, Nest, LiftingPoint,
+  // Item) and 11 actions (the six Mov/Mul/Rot nodes, Exploration, Stop, Attraction, Position, Home).
+  EXPECT_EQ(conditions.size(), 10u);
+  EXPECT_EQ(actions.size(), 11u);
+  // A rule needs two edges below the node it goes into.
+  Genome flat = parsed("<ReactiveFallback><Position/></ReactiveFallback>");
+  EXPECT_FALSE(gp::mutateInsert(flat, set, 2, 1, rng, gp::InsertShape::Rule));
+}
+
+TEST(StructureMutationTest, DeletionRemovesOneChildOfANodeThatCanSpareIt) {
+  const gp::PrimitiveSet& set = thesisSet();
+  bt::Rng rng(7);
+  for (int k = 0; k < 100; ++k) {
+    Genome g = parsed("<ReactiveFallback><Inverter><Home/></Inverter><Position/><Stop/></ReactiveFallback>");
+    ASSERT_TRUE(gp::mutateDelete(g, set, rng));
+    EXPECT_EQ(shape(g)[0], 2) << g.text(library());  // the decorator keeps its only child
+    EXPECT_EQ(violation(g, set, 10), "");
+  }
+  Genome single = parsed("<Inverter><Home/></Inverter>");
+  EXPECT_FALSE(gp::mutateDelete(single, set, rng));
+  EXPECT_EQ(single.size(), 2);
 }
 
 TEST(OperatorStressTest, ThesisDepthsKeepEveryInvariant) {

@@ -55,9 +55,7 @@ gp::RunOutcome run(const fs::path& dir, const gp::GpConfig& config, bool resume,
 }
 
 /// generations.csv without its seconds column.
-std::string withoutSeconds(const std::string& csv) {
-  return std::regex_replace(csv, std::regex(",[0-9.]+\n"), ",\n");
-}
+std::string withoutSeconds(const std::string& csv) { return test_support::withoutSecondsColumn(csv); }
 
 /// Every file of a run folder, with the time-dependent parts (the seconds column and the
 /// state's seconds attribute) blanked; config.xml left out (it names the thread count).
@@ -71,7 +69,7 @@ std::map<std::string, std::string> contents(const fs::path& dir) {
     if (rel == "generations.csv") text = withoutSeconds(text);
     if (rel == "state.xml") {
       text = std::regex_replace(text, std::regex("seconds=\"[^\"]*\""), "seconds=\"\"");
-      text = std::regex_replace(text, std::regex(",[0-9.]+</row>"), ",</row>");
+      text = test_support::withoutSecondsColumn(text);
     }
     out[rel] = text;
   }
@@ -160,7 +158,7 @@ TEST(GenerationTest, NextGenerationHasElitesCrossoverOffspringAndCopies) {
   std::vector<double> l, f;
   for (const auto& i : pop) l.push_back(i.size), f.push_back(i.fitness);
   const double cc = gp::parsimonyCoefficient(l, f);
-  EXPECT_EQ(gp::parsimonyOf(pop), cc);
+  EXPECT_EQ(gp::parsimonyOf(pop, gp::thesisConfig()), cc);
   const auto elites = gp::bestIndices(gp::adjustedFitness(l, f, cc), 3);
   const auto next = gp::nextGeneration(pop, c, thesisSet(), rng);
   ASSERT_EQ(next.size(), 20u);
@@ -210,7 +208,8 @@ TEST(RunTest, WritesTheOutputFolder) {
   ASSERT_EQ(lines.size(), 5u);
   EXPECT_EQ(lines[0],
             "generation,best_fitness,best_normalised,mean_fitness,mean_normalised,best_size,mean_size,parsimony_c,"
-            "evaluations,seconds");
+            "evaluations,seconds,best_delivered,validation_fitness,validation_normalised,validation_delivered,"
+            "validation_evaluations");
   for (int g = 0; g < 4; ++g) {
     EXPECT_EQ(lines[g + 1], gp::csvRow(seen[g]));
     EXPECT_EQ(seen[g].generation, g);

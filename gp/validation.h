@@ -1,0 +1,46 @@
+#pragma once
+// Validation: an honest best. Each generation the top few individuals (by the fitness the GP
+// selects on) are simulated again on a fixed set of validation seeds that no selection ever
+// sees, and best.xml is the individual with the best validation figure so far. Every genome
+// is validated once (a record keyed by its canonical text), so long-lived elites cost nothing.
+
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "gp/evaluation.h"
+#include "xml/behaviour_library.h"
+
+namespace swarmbt::gp {
+
+/// A genome's means over the validation seeds.
+struct Validated {
+  double fitness = 0, normalised = 0, delivered = 0;
+};
+
+/// Validation results by canonical genome text.
+using ValidationRecord = std::map<std::string, Validated>;
+
+/// The validation seeds of a run: `count` seeds derived from the master seed alone (a stream
+/// of their own), the same in every generation.
+std::vector<std::uint64_t> validationSeeds(std::uint64_t master_seed, int count);
+
+/// Whether any of `seeds` is a validation seed.
+bool overlaps(std::span<const std::uint64_t> seeds, std::span<const std::uint64_t> validation);
+
+/// The indices of an evaluated generation to validate: the `top` highest fitness values with
+/// distinct genome texts (ties to the lower index), best first, then the indices in `always`
+/// not already among them.
+std::vector<std::size_t> validationCandidates(const std::vector<Individual>& evaluated, int top,
+                                              std::span<const std::size_t> always,
+                                              const xml::BehaviourLibrary& library);
+
+/// Simulates the candidates that `record` does not hold yet on the validation seeds (in
+/// parallel, as evaluatePopulation) and adds them to it. Returns the simulations run.
+std::uint64_t validate(const std::vector<Individual>& evaluated, std::span<const std::size_t> candidates,
+                       ValidationRecord& record, const FitnessFunction& fitness,
+                       std::span<const std::uint64_t> seeds, int threads, const xml::BehaviourLibrary& library);
+
+}  // namespace swarmbt::gp
