@@ -58,18 +58,36 @@ const tinyxml2::XMLElement* grown(const PrimitiveSet& set, int depth, InsertShap
   return appendRandomTree(set, std::max(0, depth), GenMethod::Grow, scratch, rng);
 }
 
+/// Puts `at` (and its subtree) under a new `wrapper` node, beside a copy of `fresh` (first or
+/// second), where `at` was.
+void wrapNode(Genome& genome, const NodeRef& at, const Primitive& wrapper, const tinyxml2::XMLElement& fresh,
+              bool freshFirst, const PrimitiveSet& set, bt::Rng& rng) {
+  tinyxml2::XMLDocument scratch;
+  tinyxml2::XMLElement* node = scratch.NewElement(wrapper.name.c_str());
+  scratch.InsertEndChild(node);
+  set.drawArguments(*node, wrapper.args, rng);
+  node->InsertEndChild((freshFirst ? &fresh : at.element)->DeepClone(&scratch));
+  node->InsertEndChild((freshFirst ? at.element : &fresh)->DeepClone(&scratch));
+  if (at.depth == 0) genome = Genome(*node);
+  else replaceWithCopy(*at.element, *node);
+}
+
 }  // namespace
 
 bool mutateInsert(Genome& genome, const PrimitiveSet& set, int subtree_depth_max, int max_depth, bt::Rng& rng,
                   InsertShape shape) {
   const int needs = shape == InsertShape::Rule ? 2 : 1;  // edges below the node the subtree goes into
+  const std::vector<NodeRef> nodes = listNodes(genome.top());
   std::vector<NodeRef> roomy;
-  for (const NodeRef& n : listNodes(genome.top())) {
+  for (const NodeRef& n : nodes) {
     const Primitive* p = functionNamed(set, n.element->Name());
     if (p && n.children < p->max_children && n.depth + needs <= max_depth) roomy.push_back(n);
   }
   tinyxml2::XMLDocument scratch;
-  if (!roomy.empty()) {
+  // A rule goes in front of (or behind) any node half of the time: a branch of its own, with a
+  // fallback's priority, where a child slot may only extend a sequence.
+  const bool wrap = roomy.empty() || (shape == InsertShape::Rule && rng.bernoulli(0.5));
+  if (!wrap) {
     const NodeRef& at = roomy[index(roomy.size(), rng)];
     const tinyxml2::XMLElement* fresh =
         grown(set, std::min(subtree_depth_max, max_depth - at.depth - 1), shape, scratch, rng);
@@ -80,24 +98,28 @@ bool mutateInsert(Genome& genome, const PrimitiveSet& set, int subtree_depth_max
     else at.element->InsertAfterChild(childAt(*at.element, position - 1), copy);
     return true;
   }
-  // No room anywhere: a new top node holding the genome and a new subtree.
-  if (genome.depth() + 1 > max_depth || needs > max_depth) return false;
-  std::vector<const Primitive*> pairs;
-  for (const Primitive& p : set.functions())
-    if (p.min_children <= 2 && p.max_children >= 2) pairs.push_back(&p);
-  if (pairs.empty()) return false;
-  const Primitive& top = *pairs[index(pairs.size(), rng)];
-  const bool genomeFirst = rng.bernoulli(0.5);
-  const tinyxml2::XMLElement* fresh = grown(set, std::min(subtree_depth_max, max_depth - 1), shape, scratch, rng);
+  // Wrapping: a rule wraps any node that can go one level deeper (into a fallback where the set
+  // has one); a subtree only the whole genome, when no node has room.
+  std::vector<const Primitive*> pairs, fallbacks;
+  for (const Primitive& p : set.functions()) {
+    if (p.min_children > 2 || p.max_children < 2) continue;
+    pairs.push_back(&p);
+    if (p.name.size() >= 8 && p.name.compare(p.name.size() - 8, 8, "Fallback") == 0) fallbacks.push_back(&p);
+  }
+  const auto& wrappers = shape == InsertShape::Rule && !fallbacks.empty() ? fallbacks : pairs;
+  if (wrappers.empty()) return false;
+  std::vector<NodeRef> wrappable;
+  for (const NodeRef& n : nodes)
+    if ((shape == InsertShape::Rule || n.depth == 0) && n.depth + 1 + std::max(n.height, needs - 1) <= max_depth)
+      wrappable.push_back(n);
+  if (wrappable.empty()) return false;
+  const NodeRef& at = wrappable[index(wrappable.size(), rng)];
+  const Primitive& wrapper = *wrappers[index(wrappers.size(), rng)];
+  const bool freshFirst = !rng.bernoulli(0.5);
+  const tinyxml2::XMLElement* fresh =
+      grown(set, std::min(subtree_depth_max, max_depth - at.depth - 1), shape, scratch, rng);
   if (!fresh) return false;
-  tinyxml2::XMLDocument wrapped;
-  tinyxml2::XMLElement* node = wrapped.NewElement(top.name.c_str());
-  wrapped.InsertEndChild(node);
-  set.drawArguments(*node, top.args, rng);
-  const tinyxml2::XMLElement* old = &genome.top();
-  node->InsertEndChild((genomeFirst ? old : fresh)->DeepClone(&wrapped));
-  node->InsertEndChild((genomeFirst ? fresh : old)->DeepClone(&wrapped));
-  genome = Genome(*node);
+  wrapNode(genome, at, wrapper, *fresh, freshFirst, set, rng);
   return true;
 }
 

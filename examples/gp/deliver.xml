@@ -16,7 +16,7 @@
     tree, which made thesis runs collapse), a size limit instead;
   - the primitive set of the behaviour library: its behaviours and conditions (as in the
     thesis, without Recruitment and RecruiterCount) and Movcs, the one node that writes the
-    platform vote, but none of the low-level vector nodes;
+    platform vote, under reactive control nodes; none of the low-level vector nodes;
   - 30 individuals evaluated on 2 seeds each: more variety per simulation.
 -->
 <evolution>
@@ -30,7 +30,7 @@
   <bloat parsimony="none" max_size="30"/>
   <depth init_min="1" init_max="2" max="6" subtree_max="2"/>
   <primitives max_children="4">
-    <functions>ReactiveSequence ReactiveFallback Sequence Fallback Inverter</functions>
+    <functions>ReactiveSequence ReactiveFallback Inverter</functions>
     <terminals>Movcs Exploration Stop Attraction Position Home NeighbourCount FixedProbability Porter Nest LiftingPoint Item</terminals>
     <entries>pvote</entries>
   </primitives>

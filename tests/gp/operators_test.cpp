@@ -376,16 +376,30 @@ TEST(StructureMutationTest, RuleInsertionAddsASequenceOfAConditionAndAnAction) {
   const gp::PrimitiveSet& set = thesisSet();
   bt::Rng rng(8);
   std::set<std::string> conditions, actions;
-  for (int k = 0; k < 300; ++k) {
+  int asChild = 0, wrapping = 0;
+  for (int k = 0; k < 400; ++k) {
     Genome g = parsed("<ReactiveFallback><Position/><Exploration/></ReactiveFallback>");
     ASSERT_TRUE(gp::mutateInsert(g, set, 2, 10, rng, gp::InsertShape::Rule));
-    ASSERT_EQ(g.size(), 6) << g.text(library());
-    ASSERT_EQ(shape(g)[0], 3) << g.text(library());
     const auto nodes = gp::listNodes(g.top());
     const tinyxml2::XMLElement* rule = nullptr;
     for (const auto& n : nodes)
-      if (n.children == 2 && n.depth == 1) rule = n.element;
-    ASSERT_NE(rule, nullptr);
+      if (n.children == 2 && n.height == 1 && gp::listNodes(*n.element).size() == 3 &&
+          std::string(n.element->Name()).find("Sequence") != std::string::npos)
+        rule = n.element;
+    ASSERT_NE(rule, nullptr) << g.text(library());
+    if (g.size() == 6) {
+      // A third child of the top fallback.
+      ++asChild;
+      EXPECT_EQ(shape(g)[0], 3) << g.text(library());
+    } else {
+      // A new fallback in place of one node (the top, Position or Exploration), over the rule and it.
+      ASSERT_EQ(g.size(), 7) << g.text(library());
+      ++wrapping;
+      const tinyxml2::XMLElement* wrapper = rule->Parent()->ToElement();
+      const std::string w = wrapper->Name();
+      EXPECT_TRUE(w == "ReactiveFallback" || w == "Fallback") << w;
+      EXPECT_EQ(gp::listNodes(*const_cast<tinyxml2::XMLElement*>(wrapper)).front().children, 2);
+    }
     const std::string top = rule->Name();
     EXPECT_TRUE(top == "ReactiveSequence" || top == "Sequence") << top;
     const std::string c = rule->FirstChildElement()->Name(), a = rule->LastChildElement()->Name();
@@ -398,14 +412,17 @@ TEST(StructureMutationTest, RuleInsertionAddsASequenceOfAConditionAndAnAction) {
     conditions.insert(c), actions.insert(a);
     EXPECT_EQ(violation(g, set, 10), "");
   }
+  EXPECT_GT(asChild, 150);
+  EXPECT_GT(wrapping, 150);
   // Every condition and action of the thesis set turns up: 10 conditions (Ifprob, Ifsect,
   // AlwaysSuccess, AlwaysFailure, NeighbourCount, FixedProbability, Porter, Nest, LiftingPoint,
   // Item) and 11 actions (the six Mov/Mul/Rot nodes, Exploration, Stop, Attraction, Position, Home).
   EXPECT_EQ(conditions.size(), 10u);
   EXPECT_EQ(actions.size(), 11u);
-  // A rule needs two edges below the node it goes into.
+  // A rule needs two edges below the node it goes into, and wrapping one more above a node.
   Genome flat = parsed("<ReactiveFallback><Position/></ReactiveFallback>");
   EXPECT_FALSE(gp::mutateInsert(flat, set, 2, 1, rng, gp::InsertShape::Rule));
+  EXPECT_EQ(flat.size(), 2);
 }
 
 TEST(StructureMutationTest, DeletionRemovesOneChildOfANodeThatCanSpareIt) {
