@@ -1,5 +1,6 @@
 #include "gp/run.h"
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -237,7 +238,10 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string name = e->Name();
     if (name == "row") {
-      st.csv_rows.emplace_back(e->GetText() ? e->GetText() : "");
+      std::string row = e->GetText() ? e->GetText() : "";
+      // A run made before the columns after seconds existed: they are unknown for its rows.
+      if (std::count(row.begin(), row.end(), ',') == 9) row += ",,,,,";
+      st.csv_rows.push_back(std::move(row));
     } else if (name == "validated") {
       Validated v;
       const XMLElement* top = e->FirstChildElement();

@@ -263,6 +263,25 @@ TEST(ValidatedRun, TheBudgetStopsTheRunBeforeAGenerationCouldExceedIt) {
   EXPECT_EQ(csvLines(dir).size(), seen.size() + 1);
 }
 
+TEST(ValidatedRun, ARunMadeBeforeTheNewColumnsResumesWithThemEmpty) {
+  const fs::path dir = freshDir("old_columns");
+  gp::GpConfig c = validatingConfig(2, 1);
+  c.validation_top = c.validation_seeds = 0;
+  ASSERT_TRUE(run(dir, c, false).ok);
+  // Make it look like a run of the earlier format: ten columns in the table and the state.
+  auto cut = [](std::string text) { return std::regex_replace(text, std::regex("(\\.[0-9]{3}),[0-9.]*,,,,[0-9]+"), "$1"); };
+  test_support::writeFile(dir / "state.xml", cut(readFile(dir / "state.xml")));
+  ASSERT_EQ(readFile(dir / "state.xml").find(",,,"), std::string::npos);
+  c.generations = 3;
+  ASSERT_TRUE(run(dir, c, true).ok);
+  const auto lines = csvLines(dir);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(fields(lines[1]).size(), 15u);
+  EXPECT_EQ(lines[1].substr(lines[1].size() - 5), ",,,,,");
+  EXPECT_EQ(fields(lines[3]).size(), 15u);
+  EXPECT_EQ(lines[3].back(), '0');
+}
+
 /// Every file of a run folder but config.xml (it names the thread count), seconds blanked.
 std::map<std::string, std::string> contents(const fs::path& dir) {
   std::map<std::string, std::string> out;
