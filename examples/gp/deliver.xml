@@ -25,8 +25,8 @@
   <run generations="400" population="30" evals="2" threads="0" seed="1" budget="16000"/>
   <objective name="task"/>
   <scenario t_sim="120.000" t_explore="10.000"/>
-  <breeding elite="3" crossover_fraction="0.500" p_inner="0.900" p_param="0.200" p_point="0.200" p_subtree="0.200"
-            p_insert="0.300" p_delete="0.100" insert="rule" distinct="true"/>
+  <breeding elite="3" crossover_fraction="0.800" p_inner="0.900" p_param="0.200" p_point="0.200" p_subtree="0.200"
+            p_insert="0.500" p_delete="0.150" insert="rule" distinct="true"/>
   <bloat parsimony="none" max_size="30"/>
   <depth init_min="1" init_max="2" max="6" subtree_max="2"/>
   <primitives max_children="4">
