@@ -7,6 +7,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -17,6 +20,7 @@
 #include "gp/config.h"
 #include "gp/evaluation.h"
 #include "gp/primitive_set.h"
+#include "gp/run.h"
 #include "xml/behaviour_library.h"
 
 namespace swarmbt::test_support {
@@ -97,6 +101,38 @@ inline std::filesystem::path freshDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// An evolution into `dir` with the thesis primitive set and the stub fitness.
+inline gp::RunOutcome runWithStub(const std::filesystem::path& dir, const gp::GpConfig& config, bool resume,
+                                  std::function<bool(const gp::GenerationSummary&)> on_generation = {}) {
+  gp::RunSettings s;
+  s.config = config;
+  s.primitives = &thesisSet();
+  s.fitness = stubFitness;
+  s.out_dir = dir.string();
+  s.resume = resume;
+  s.on_generation = std::move(on_generation);
+  return gp::runEvolution(s);
+}
+
+/// Every file of a run folder, with the time-dependent parts (the seconds column and the
+/// state's seconds attribute) blanked; config.xml left out (it names the thread count).
+inline std::map<std::string, std::string> runFolderContents(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = std::filesystem::relative(e.path(), dir).string();
+    if (rel == "config.xml") continue;
+    std::string text = readFile(e.path());
+    if (rel == "generations.csv") text = withoutSecondsColumn(text);
+    if (rel == "state.xml") {
+      text = std::regex_replace(text, std::regex(" seconds=\"[^\"]*\""), " seconds=\"\"");
+      text = withoutSecondsColumn(text);
+    }
+    out[rel] = text;
+  }
+  return out;
 }
 
 }  // namespace swarmbt::test_support

@@ -44,37 +44,10 @@ gp::GpConfig smallConfig(int generations, int threads) {
 
 gp::RunOutcome run(const fs::path& dir, const gp::GpConfig& config, bool resume,
                    std::function<bool(const gp::GenerationSummary&)> on_generation = {}) {
-  gp::RunSettings s;
-  s.config = config;
-  s.primitives = &thesisSet();
-  s.fitness = test_support::stubFitness;
-  s.out_dir = dir.string();
-  s.resume = resume;
-  s.on_generation = std::move(on_generation);
-  return gp::runEvolution(s);
+  return test_support::runWithStub(dir, config, resume, std::move(on_generation));
 }
 
-/// generations.csv without its seconds column.
-std::string withoutSeconds(const std::string& csv) { return test_support::withoutSecondsColumn(csv); }
-
-/// Every file of a run folder, with the time-dependent parts (the seconds column and the
-/// state's seconds attribute) blanked; config.xml left out (it names the thread count).
-std::map<std::string, std::string> contents(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    const std::string rel = fs::relative(e.path(), dir).string();
-    if (rel == "config.xml") continue;
-    std::string text = readFile(e.path());
-    if (rel == "generations.csv") text = withoutSeconds(text);
-    if (rel == "state.xml") {
-      text = std::regex_replace(text, std::regex("seconds=\"[^\"]*\""), "seconds=\"\"");
-      text = test_support::withoutSecondsColumn(text);
-    }
-    out[rel] = text;
-  }
-  return out;
-}
+std::map<std::string, std::string> contents(const fs::path& dir) { return test_support::runFolderContents(dir); }
 
 void expectSameRun(const fs::path& a, const fs::path& b) {
   const auto ca = contents(a), cb = contents(b);

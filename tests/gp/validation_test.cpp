@@ -116,14 +116,7 @@ gp::GpConfig validatingConfig(int generations, int threads) {
 
 gp::RunOutcome run(const fs::path& dir, const gp::GpConfig& config, bool resume,
                    std::function<bool(const gp::GenerationSummary&)> on_generation = {}) {
-  gp::RunSettings s;
-  s.config = config;
-  s.primitives = &thesisSet();
-  s.fitness = test_support::stubFitness;
-  s.out_dir = dir.string();
-  s.resume = resume;
-  s.on_generation = std::move(on_generation);
-  return gp::runEvolution(s);
+  return test_support::runWithStub(dir, config, resume, std::move(on_generation));
 }
 
 std::vector<std::string> csvLines(const fs::path& dir) {
@@ -282,19 +275,7 @@ TEST(ValidatedRun, ARunMadeBeforeTheNewColumnsResumesWithThemEmpty) {
   EXPECT_EQ(lines[3].back(), '0');
 }
 
-/// Every file of a run folder but config.xml (it names the thread count), seconds blanked.
-std::map<std::string, std::string> contents(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    const std::string rel = fs::relative(e.path(), dir).string();
-    if (rel == "config.xml") continue;
-    std::string text = test_support::withoutSecondsColumn(readFile(e.path()));
-    if (rel == "state.xml") text = std::regex_replace(text, std::regex(" seconds=\"[^\"]*\""), "");
-    out[rel] = text;
-  }
-  return out;
-}
+std::map<std::string, std::string> contents(const fs::path& dir) { return test_support::runFolderContents(dir); }
 
 TEST(ValidatedRun, OneAndTwoThreadsAndAResumeGiveTheSameRun) {
   const fs::path one = freshDir("vthreads1"), two = freshDir("vthreads2"), resumed = freshDir("vresumed");
