@@ -27,7 +27,7 @@ std::vector<std::uint64_t> evaluationSeeds(std::uint64_t master_seed, int genera
 
 std::uint64_t evaluatePopulation(std::vector<Individual>& population, const FitnessFunction& fitness,
                                  std::span<const std::uint64_t> seeds, int threads,
-                                 const xml::BehaviourLibrary& library) {
+                                 const xml::BehaviourLibrary& library, std::vector<std::vector<double>>* per_seed) {
   // Distinct genomes, each framed in a document of its own that lives through the evaluation.
   std::map<std::string, std::size_t> byText;
   std::vector<std::size_t> unique_of(population.size());
@@ -73,6 +73,7 @@ std::uint64_t evaluatePopulation(std::vector<Individual>& population, const Fitn
   }
   if (failure) std::rethrow_exception(failure);
 
+  if (per_seed) per_seed->clear();
   for (std::size_t i = 0; i < population.size(); ++i) {
     Individual& ind = population[i];
     double f = 0, n = 0, d = 0;
@@ -84,6 +85,10 @@ std::uint64_t evaluatePopulation(std::vector<Individual>& population, const Fitn
     ind.fitness = f / static_cast<double>(seeds.size());
     ind.normalised = n / static_cast<double>(seeds.size());
     ind.delivered = d / static_cast<double>(seeds.size());
+    if (per_seed) {
+      per_seed->emplace_back();
+      for (std::size_t k = 0; k < seeds.size(); ++k) per_seed->back().push_back(results[unique_of[i] * seeds.size() + k].fitness);
+    }
     ind.size = ind.genome.size();
     ind.depth = ind.genome.depth();
   }

@@ -46,8 +46,10 @@ std::vector<std::uint64_t> evaluationSeeds(std::uint64_t master_seed, int genera
 /// with the same canonical text are simulated once. `delivered` is averaged likewise. Returns the number of fitness calls
 /// made. An exception thrown by the fitness function, or a non-finite fitness, is rethrown /
 /// thrown (std::runtime_error) after all threads have stopped.
+/// `per_seed` (optional) gets, for every individual, its fitness on each seed in seed order.
 std::uint64_t evaluatePopulation(std::vector<Individual>& population, const FitnessFunction& fitness,
                                  std::span<const std::uint64_t> seeds, int threads,
-                                 const xml::BehaviourLibrary& library);
+                                 const xml::BehaviourLibrary& library,
+                                 std::vector<std::vector<double>>* per_seed = nullptr);
 
 }  // namespace swarmbt::gp

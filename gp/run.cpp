@@ -69,14 +69,28 @@ std::string individualXml(const Individual& ind, int index, const xml::Behaviour
 }
 
 std::string validationAttributes(const Validated& v, const std::string& prefix) {
+  std::string runs;
+  for (double r : v.runs) runs += (runs.empty() ? "" : " ") + exact(r);
   return " " + prefix + "fitness=\"" + exact(v.fitness) + "\" " + prefix + "normalised=\"" + exact(v.normalised) +
-         "\" " + prefix + "delivered=\"" + exact(v.delivered) + "\"";
+         "\" " + prefix + "delivered=\"" + exact(v.delivered) + "\" " + prefix + "runs=\"" + runs + "\"";
 }
 
 bool readValidation(const XMLElement& e, const std::string& prefix, Validated& v) {
-  return readDouble(e, (prefix + "fitness").c_str(), v.fitness) &&
-         readDouble(e, (prefix + "normalised").c_str(), v.normalised) &&
-         readDouble(e, (prefix + "delivered").c_str(), v.delivered);
+  if (!readDouble(e, (prefix + "fitness").c_str(), v.fitness) ||
+      !readDouble(e, (prefix + "normalised").c_str(), v.normalised) ||
+      !readDouble(e, (prefix + "delivered").c_str(), v.delivered))
+    return false;
+  v.runs.clear();
+  std::string_view runs = e.Attribute((prefix + "runs").c_str()) ? e.Attribute((prefix + "runs").c_str()) : "";
+  while (!runs.empty()) {
+    const std::size_t space = std::min(runs.find(' '), runs.size());
+    double r = 0;
+    const auto [end, ec] = std::from_chars(runs.data(), runs.data() + space, r);
+    if (ec != std::errc() || end != runs.data() + space) return false;
+    v.runs.push_back(r);
+    runs.remove_prefix(std::min(space + 1, runs.size()));
+  }
+  return true;
 }
 
 std::optional<Individual> readIndividual(const XMLElement& e, std::string* error) {
@@ -380,7 +394,7 @@ RunOutcome runEvolution(const RunSettings& s) {
         st.best_index = static_cast<int>(i);
       };
       if (validating) {
-        // The seed tree of a seeded run is always validated, so best.xml is never worse than it
+        // The seed tree of a seeded run is validated first, so best.xml is never worse than it
         // on the validation seeds.
         std::vector<std::size_t> always;
         if (g == 0 && config.seed_tree) always.push_back(0);
@@ -389,7 +403,11 @@ RunOutcome runEvolution(const RunSettings& s) {
             validate(population, candidates, st.validated, s.fitness, validation_seeds, config.threads, library);
         for (std::size_t i : candidates) {
           const Validated& v = st.validated.at(population[i].genome.text(library));
-          if (!st.best || v.fitness > st.best_validation.fitness) {
+          // A seed tree is a controller known to work: in a seeded run best.xml changes only
+          // for one that is better beyond the noise of the validation seeds.
+          const bool better = config.seed_tree ? clearlyBetter(v, st.best_validation)
+                                               : v.fitness > st.best_validation.fitness;
+          if (!st.best || better) {
             take(i);
             st.best_validation = v;
           }

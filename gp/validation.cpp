@@ -1,6 +1,7 @@
 #include "gp/validation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <set>
 
@@ -23,6 +24,18 @@ bool overlaps(std::span<const std::uint64_t> seeds, std::span<const std::uint64_
   return std::any_of(seeds.begin(), seeds.end(), [&](std::uint64_t s) { return v.count(s) > 0; });
 }
 
+bool clearlyBetter(const Validated& a, const Validated& b) {
+  const std::size_t n = a.runs.size();
+  if (n < 2 || b.runs.size() != n) return a.fitness > b.fitness;
+  double mean = 0;
+  for (std::size_t k = 0; k < n; ++k) mean += a.runs[k] - b.runs[k];
+  mean /= static_cast<double>(n);
+  double var = 0;
+  for (std::size_t k = 0; k < n; ++k) var += (a.runs[k] - b.runs[k] - mean) * (a.runs[k] - b.runs[k] - mean);
+  const double se = std::sqrt(var / static_cast<double>(n - 1) / static_cast<double>(n));
+  return mean > se;
+}
+
 std::vector<std::size_t> validationCandidates(const std::vector<Individual>& evaluated, int top,
                                               std::span<const std::size_t> always,
                                               const xml::BehaviourLibrary& library) {
@@ -32,12 +45,13 @@ std::vector<std::size_t> validationCandidates(const std::vector<Individual>& eva
                    [&](std::size_t a, std::size_t b) { return evaluated[a].fitness > evaluated[b].fitness; });
   std::vector<std::size_t> chosen;
   std::set<std::string> texts;
-  for (std::size_t i : order) {
-    if (static_cast<int>(chosen.size()) >= top) break;
-    if (texts.insert(evaluated[i].genome.text(library)).second) chosen.push_back(i);
-  }
   for (std::size_t i : always)
-    if (i < evaluated.size() && std::find(chosen.begin(), chosen.end(), i) == chosen.end()) chosen.push_back(i);
+    if (i < evaluated.size() && texts.insert(evaluated[i].genome.text(library)).second) chosen.push_back(i);
+  int added = 0;
+  for (std::size_t i : order) {
+    if (added >= top) break;
+    if (texts.insert(evaluated[i].genome.text(library)).second) chosen.push_back(i), ++added;
+  }
   return chosen;
 }
 
@@ -51,9 +65,11 @@ std::uint64_t validate(const std::vector<Individual>& evaluated, std::span<const
     if (!record.count(text) && queued.insert(text).second) pending.push_back(evaluated[i]);
   }
   if (pending.empty()) return 0;
-  const std::uint64_t runs = evaluatePopulation(pending, fitness, seeds, threads, library);
-  for (const Individual& ind : pending)
-    record.emplace(ind.genome.text(library), Validated{ind.fitness, ind.normalised, ind.delivered});
+  std::vector<std::vector<double>> perSeed;
+  const std::uint64_t runs = evaluatePopulation(pending, fitness, seeds, threads, library, &perSeed);
+  for (std::size_t i = 0; i < pending.size(); ++i)
+    record.emplace(pending[i].genome.text(library),
+                   Validated{pending[i].fitness, pending[i].normalised, pending[i].delivered, std::move(perSeed[i])});
   return runs;
 }
 

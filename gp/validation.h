@@ -18,7 +18,14 @@ namespace swarmbt::gp {
 /// A genome's means over the validation seeds.
 struct Validated {
   double fitness = 0, normalised = 0, delivered = 0;
+  std::vector<double> runs;  ///< the fitness on each validation seed, in seed order
 };
+
+/// Whether `a` is better than `b` on the validation seeds beyond their noise: the mean of the
+/// paired differences a_k − b_k exceeds its standard error sd/√V (sample standard deviation),
+/// or, when every difference is the same, is above 0. Without per-seed values (a state written
+/// before they were kept), whether a's mean is higher.
+bool clearlyBetter(const Validated& a, const Validated& b);
 
 /// Validation results by canonical genome text.
 using ValidationRecord = std::map<std::string, Validated>;
@@ -30,9 +37,9 @@ std::vector<std::uint64_t> validationSeeds(std::uint64_t master_seed, int count)
 /// Whether any of `seeds` is a validation seed.
 bool overlaps(std::span<const std::uint64_t> seeds, std::span<const std::uint64_t> validation);
 
-/// The indices of an evaluated generation to validate: the `top` highest fitness values with
-/// distinct genome texts (ties to the lower index), best first, then the indices in `always`
-/// not already among them.
+/// The indices of an evaluated generation to validate: the indices in `always` first (a seeded
+/// run's seed, the baseline that later candidates are compared with), then the `top` highest
+/// fitness values with genome texts not yet chosen (ties to the lower index), best first.
 std::vector<std::size_t> validationCandidates(const std::vector<Individual>& evaluated, int top,
                                               std::span<const std::size_t> always,
                                               const xml::BehaviourLibrary& library);

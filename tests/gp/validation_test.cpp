@@ -59,8 +59,10 @@ TEST(ValidationCandidates, TheTopDistinctGenomesThenTheAlwaysList) {
                              {"<Home/>", "<Position/>", "<Position/>", "<Stop/>", "<Exploration/>"});
   // 0.9 twice (the same genome: once, the lower index), then 0.7, then 0.5.
   EXPECT_EQ(gp::validationCandidates(pop, 3, {}, library()), (std::vector<std::size_t>{1, 3, 0}));
-  EXPECT_EQ(gp::validationCandidates(pop, 1, std::vector<std::size_t>{4, 1}, library()),
-            (std::vector<std::size_t>{1, 4}));
+  EXPECT_EQ(gp::validationCandidates(pop, 1, std::vector<std::size_t>{4}, library()),
+            (std::vector<std::size_t>{4, 1}));
+  EXPECT_EQ(gp::validationCandidates(pop, 2, std::vector<std::size_t>{2}, library()),
+            (std::vector<std::size_t>{2, 3, 0}));  // 1 has the text of 2
   EXPECT_EQ(gp::validationCandidates(pop, 10, {}, library()).size(), 4u);
 }
 
@@ -91,6 +93,22 @@ TEST(Validate, SimulatesEachGenomeOnceOnTheValidationSeeds) {
   // Already validated: nothing is simulated again.
   EXPECT_EQ(gp::validate(pop, std::vector<std::size_t>{0, 1}, record, f, seeds, 2, library()), 0u);
   EXPECT_EQ(calls.load(), 10);
+}
+
+TEST(ClearlyBetter, NeedsThePairedDifferenceToExceedItsStandardError) {
+  const gp::Validated base{0.5, 0.5, 2, {0.4, 0.5, 0.6, 0.5}};
+  // Differences 0.1, 0.1, 0.1, 0.1: no noise, better.
+  EXPECT_TRUE(gp::clearlyBetter({0.6, 0.6, 2, {0.5, 0.6, 0.7, 0.6}}, base));
+  // Differences 0.3, -0.1, 0.1, -0.1: mean 0.05, sd 0.1915, se 0.0957: not clearly better.
+  EXPECT_FALSE(gp::clearlyBetter({0.55, 0.55, 2, {0.7, 0.4, 0.7, 0.4}}, base));
+  // Differences 0.2, 0.1, 0.15, 0.05: mean 0.125, se 0.0323: better.
+  EXPECT_TRUE(gp::clearlyBetter({0.625, 0.625, 2, {0.6, 0.6, 0.75, 0.55}}, base));
+  // Equal, or worse: never.
+  EXPECT_FALSE(gp::clearlyBetter(base, base));
+  EXPECT_FALSE(gp::clearlyBetter({0.4, 0.4, 2, {0.3, 0.4, 0.5, 0.4}}, base));
+  // Without per-seed values: the means.
+  EXPECT_TRUE(gp::clearlyBetter({0.51, 0.51, 2, {}}, {0.5, 0.5, 2, {}}));
+  EXPECT_FALSE(gp::clearlyBetter({0.5, 0.5, 2, {}}, {0.5, 0.5, 2, {}}));
 }
 
 gp::GpConfig validatingConfig(int generations, int threads) {
@@ -229,6 +247,11 @@ TEST(ValidatedRun, ASeedTreeIsAlwaysValidatedSoBestIsNeverWorseThanIt) {
   gp::evaluatePopulation(seed, test_support::stubFitness, gp::validationSeeds(c.seed, c.validation_seeds), 1,
                          library());
   for (const auto& s : seen) EXPECT_GE(s.validation_fitness, seed[0].fitness);
+  // best.xml changed only for a genome clearly better than the one before (the seed first):
+  // the state's record says which genomes were validated, with their per-seed values.
+  const std::string state = readFile(dir / "state.xml");
+  EXPECT_NE(state.find(" validation_runs=\""), std::string::npos);
+  EXPECT_NE(state.find("<validated fitness="), std::string::npos);
 }
 
 TEST(ValidatedRun, TheBudgetStopsTheRunBeforeAGenerationCouldExceedIt) {
