@@ -17,6 +17,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(box2d REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 # One library per top-level folder; the link graph enforces the dependency direction

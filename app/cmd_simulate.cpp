@@ -10,8 +10,8 @@
 
 #include "app/command.h"
 #include "app/common.h"
+#include "bt/json.h"
 #include "sim/evaluation.h"
-#include "sim/number_format.h"
 #include "sim/scenario.h"
 #include "sim/trace.h"
 #include "viz/replay.h"
@@ -73,18 +73,12 @@ void printText(const sim::Scenario& scenario, const std::vector<sim::Evaluation>
 }
 
 void printJson(const sim::Scenario& scenario, const std::vector<sim::Evaluation>& runs) {
-  std::string s = "{\"scenario\":\"";
-  for (char c : scenario.name) {
-    if (c == '"' || c == '\\') s += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) s += c;
-  }
-  s += "\",\"runs\":[";
-  for (std::size_t k = 0; k < runs.size(); ++k) s += (k ? "," : "") + sim::toJson(runs[k]);
-  const sim::MeanEvaluation m = sim::mean(runs);
-  s += "],\"mean\":{\"fitness\":" + sim::formatShortest(m.fitness) + ",\"normalised\":" +
-       sim::formatShortest(m.normalised) + ",\"lifted\":" + sim::formatShortest(m.lifted) +
-       ",\"delivered\":" + sim::formatShortest(m.delivered) + "}}\n";
-  std::cout << s;
+  bt::Json doc;
+  doc["scenario"] = scenario.name;
+  doc["runs"] = bt::Json::array();
+  for (const sim::Evaluation& e : runs) doc["runs"].push_back(sim::toJsonValue(e));
+  doc["mean"] = sim::toJsonValue(sim::mean(runs));
+  std::cout << bt::jsonText(doc) << "\n";
 }
 
 int runSimulate(const SimulateOptions& o) {

@@ -1,11 +1,11 @@
 // swarmbt tick FILE: build the tree for one robot and tick it N times, printing a JSON line a tick.
-#include <charconv>
 #include <iostream>
 #include <map>
 #include <memory>
 
 #include "app/command.h"
 #include "app/common.h"
+#include "bt/json.h"
 #include "nodes/robot_blackboard.h"
 #include "xml/builder.h"
 #include "xml/values.h"
@@ -21,14 +21,7 @@ struct TickOptions {
   std::vector<std::string> libraries;
 };
 
-std::string number(double v) {
-  if (v == 0.0) v = 0.0;
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string polar(bt::Vec2 v) { return "[" + number(v.length()) + "," + number(v.angle()) + "]"; }
+bt::Json polar(bt::Vec2 v) { return bt::Json::array({bt::jsonNumber(v.length()), bt::jsonNumber(v.angle())}); }
 
 /// An entry value given with --set.
 struct Setting {
@@ -95,10 +88,14 @@ int runTick(const TickOptions& o) {
         bb.vector(s.entry) = s.vector;
     }
     const bt::Status status = tree->tick();
-    std::cout << "{\"tick\":" << t << ",\"status\":\"" << bt::toString(status) << "\",\"pvote\":"
-              << number(bb.scalar(nodes::kPvote)) << ",\"vvote\":" << polar(bb.vector(nodes::kVvote))
-              << ",\"sscr\":" << number(bb.scalar(nodes::kSscr)) << ",\"vscr\":" << polar(bb.vector(nodes::kVscr))
-              << "}\n";
+    bt::Json line;
+    line["tick"] = t;
+    line["status"] = std::string(bt::toString(status));
+    line["pvote"] = bt::jsonNumber(bb.scalar(nodes::kPvote));
+    line["vvote"] = polar(bb.vector(nodes::kVvote));
+    line["sscr"] = bt::jsonNumber(bb.scalar(nodes::kSscr));
+    line["vscr"] = polar(bb.vector(nodes::kVscr));
+    std::cout << bt::jsonText(line) << "\n";
   }
   return std::cout.flush() ? 0 : 1;
 }

@@ -5,9 +5,9 @@
 #include <mutex>
 #include <thread>
 
+#include "bt/json.h"
 #include "bt/random.h"
 #include "sim/constants.h"
-#include "sim/number_format.h"
 #include "sim/trace.h"
 #include "sim/world.h"
 
@@ -123,23 +123,43 @@ MeanEvaluation mean(std::span<const Evaluation> runs) {
   return m;
 }
 
-std::string toJson(const Evaluation& e, int decimals) {
-  auto num = [decimals](double v) { return decimals < 0 ? formatShortest(v) : formatRounded(v, decimals); };
-  std::string s = "{\"seed\":" + std::to_string(e.seed) + ",\"fitness\":" + num(e.fitness) +
-                  ",\"normalised\":" + num(e.normalised) + ",\"lifted\":" + std::to_string(e.lifted) +
-                  ",\"delivered\":" + std::to_string(e.delivered) + ",\"loads\":[";
-  for (std::size_t k = 0; k < e.loads.size(); ++k) {
-    const LoadResult& l = e.loads[k];
-    if (k) s += ",";
-    s += "{\"id\":" + std::to_string(l.id) + ",\"porters\":" + std::to_string(l.porters) + ",\"f1\":" + num(l.f1) +
-         ",\"f2\":" + num(l.f2) + ",\"f3\":" + num(l.f3) + ",\"lifted\":" + (l.lifted ? "true" : "false") +
-         ",\"delivered\":" + (l.delivered ? "true" : "false") +
-         ",\"delivered_at\":" + (l.delivered ? num(l.delivered_at_s) : std::string("null")) +
-         ",\"t_cover\":" + num(l.t_cover_s) + ",\"x_initial\":" + num(l.x_initial_m) +
-         ",\"x_final\":" + num(l.x_final_m) + "}";
+bt::Json toJsonValue(const Evaluation& e, int decimals) {
+  auto num = [decimals](double v) { return decimals < 0 ? bt::jsonNumber(v) : bt::jsonRounded(v, decimals); };
+  bt::Json loads = bt::Json::array();
+  for (const LoadResult& l : e.loads) {
+    bt::Json load;
+    load["id"] = l.id;
+    load["porters"] = l.porters;
+    load["f1"] = num(l.f1);
+    load["f2"] = num(l.f2);
+    load["f3"] = num(l.f3);
+    load["lifted"] = l.lifted;
+    load["delivered"] = l.delivered;
+    load["delivered_at"] = l.delivered ? num(l.delivered_at_s) : bt::Json(nullptr);
+    load["t_cover"] = num(l.t_cover_s);
+    load["x_initial"] = num(l.x_initial_m);
+    load["x_final"] = num(l.x_final_m);
+    loads.push_back(std::move(load));
   }
-  s += "]}";
-  return s;
+  bt::Json run;
+  run["seed"] = e.seed;
+  run["fitness"] = num(e.fitness);
+  run["normalised"] = num(e.normalised);
+  run["lifted"] = e.lifted;
+  run["delivered"] = e.delivered;
+  run["loads"] = std::move(loads);
+  return run;
+}
+
+std::string toJson(const Evaluation& e, int decimals) { return bt::jsonText(toJsonValue(e, decimals)); }
+
+bt::Json toJsonValue(const MeanEvaluation& m) {
+  bt::Json out;
+  out["fitness"] = bt::jsonNumber(m.fitness);
+  out["normalised"] = bt::jsonNumber(m.normalised);
+  out["lifted"] = bt::jsonNumber(m.lifted);
+  out["delivered"] = bt::jsonNumber(m.delivered);
+  return out;
 }
 
 }  // namespace swarmbt::sim

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "bt/tree.h"
 #include "sim/scenario.h"
 #include "sim/stage_times.h"
@@ -78,9 +80,15 @@ struct MeanEvaluation {
 };
 MeanEvaluation mean(std::span<const Evaluation> runs);
 
-/// One run as a JSON object (the shape of `swarmbt simulate --json`'s runs, and the trace
-/// summary's fields): {"seed":1,"fitness":F,"normalised":x,"lifted":n,"delivered":n,"loads":[...]}.
-/// `decimals` < 0 writes the shortest exact form of every number, else rounds.
+/// One run as a JSON object, the one place that says what a run's JSON holds (the shape of
+/// `swarmbt simulate --json`'s runs, and the trace summary's fields):
+/// {"seed":1,"fitness":F,"normalised":x,"lifted":n,"delivered":n,"loads":[...]}.
+/// `decimals` < 0 writes the shortest exact form of every number, else rounds (bt/json.h).
+nlohmann::ordered_json toJsonValue(const Evaluation& evaluation, int decimals = -1);
+/// toJsonValue() as one line of text.
 std::string toJson(const Evaluation& evaluation, int decimals = -1);
+
+/// The mean as a JSON object {"fitness":..,"normalised":..,"lifted":..,"delivered":..}, numbers exact.
+nlohmann::ordered_json toJsonValue(const MeanEvaluation& mean);
 
 }  // namespace swarmbt::sim

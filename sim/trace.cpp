@@ -1,43 +1,25 @@
 #include "sim/trace.h"
 
-#include <cstdio>
-
 #include "bt/file_io.h"
+#include "bt/json.h"
 #include "sim/constants.h"
 #include "sim/evaluation.h"
-#include "sim/number_format.h"
 #include "sim/world.h"
 
 namespace swarmbt::sim {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
+using bt::Json;
 
-void point(std::string& out, bt::Vec2 p) {
-  out += '[';
-  appendRounded4(out, p.x);
-  out += ',';
-  appendRounded4(out, p.y);
-  out += ']';
+// The trace format's numbers: rounded to 4 decimals (docs/trace-format.md).
+Json num(double v) { return bt::jsonRounded(v, 4); }
+
+Json point(bt::Vec2 p) { return Json::array({num(p.x), num(p.y)}); }
+
+Json points(const std::vector<bt::Vec2>& list) {
+  Json out = Json::array();
+  for (const bt::Vec2& p : list) out.push_back(point(p));
+  return out;
 }
 
 }  // namespace
@@ -45,85 +27,58 @@ void point(std::string& out, bt::Vec2 p) {
 void JsonLinesTrace::begin(const World& world, std::uint64_t seed) {
   const Scenario& s = world.scenario();
   const Region a = s.arena();
-  std::string& t = text_;
-  t.clear();
-  t += "{\"type\":\"header\",\"version\":1,\"scenario\":" + quoted(s.name) + ",\"seed\":" + std::to_string(seed);
-  t += ",\"arena\":{\"xmin\":" + formatRounded(a.xmin_m) + ",\"xmax\":" + formatRounded(a.xmax_m) +
-       ",\"ymin\":" + formatRounded(a.ymin_m) + ",\"ymax\":" + formatRounded(a.ymax_m) + "}";
-  t += ",\"nest_markers\":[";
-  for (std::size_t k = 0; k < s.nest_markers.size(); ++k) {
-    if (k) t += ',';
-    point(t, s.nest_markers[k]);
-  }
-  t += "],\"r_nest\":" + formatRounded(s.nest_radius_m) + ",\"robot_radius\":" + formatRounded(kRobotRadius_m) +
-       ",\"robots\":" + std::to_string(world.robotCount()) + ",\"loads\":[";
+  Json h;
+  h["type"] = "header";
+  h["version"] = 1;
+  h["scenario"] = s.name;
+  h["seed"] = seed;
+  h["arena"] = {{"xmin", num(a.xmin_m)}, {"xmax", num(a.xmax_m)}, {"ymin", num(a.ymin_m)}, {"ymax", num(a.ymax_m)}};
+  h["nest_markers"] = points(s.nest_markers);
+  h["r_nest"] = num(s.nest_radius_m);
+  h["robot_radius"] = num(kRobotRadius_m);
+  h["robots"] = world.robotCount();
+  Json loads = Json::array();
   for (std::size_t k = 0; k < world.loadCount(); ++k) {
     const LoadState& l = world.load(k);
-    if (k) t += ',';
-    t += "{\"id\":" + std::to_string(l.id) + ",\"porters\":" + std::to_string(l.geometry.porters) + ",\"outline\":[";
-    for (std::size_t v = 0; v < l.geometry.outline.size(); ++v) {
-      if (v) t += ',';
-      point(t, l.geometry.outline[v]);
-    }
-    t += "],\"lifting_points\":[";
-    for (std::size_t v = 0; v < l.geometry.lifting_points.size(); ++v) {
-      if (v) t += ',';
-      point(t, l.geometry.lifting_points[v]);
-    }
-    t += "]}";
+    loads.push_back({{"id", l.id},
+                     {"porters", l.geometry.porters},
+                     {"outline", points(l.geometry.outline)},
+                     {"lifting_points", points(l.geometry.lifting_points)}});
   }
-  t += "],\"control_period\":" + formatRounded(kControlPeriod_s) + ",\"t_explore\":" + formatRounded(s.t_explore_s) +
-       ",\"t_sim\":" + formatRounded(s.t_sim_s) + "}\n";
+  h["loads"] = std::move(loads);
+  h["control_period"] = num(kControlPeriod_s);
+  h["t_explore"] = num(s.t_explore_s);
+  h["t_sim"] = num(s.t_sim_s);
+  text_ = bt::jsonText(h) + "\n";
 }
 
 void JsonLinesTrace::step(const World& world) {
-  std::string& t = text_;
-  t += "{\"type\":\"step\",\"t\":";
-  appendRounded4(t, world.time_s());
-  t += world.scoring() ? ",\"phase\":\"control\",\"robots\":[" : ",\"phase\":\"explore\",\"robots\":[";
+  Json robots = Json::array();
   for (std::size_t i = 0; i < world.robotCount(); ++i) {
     const RobotState& r = world.robot(i);
-    if (i) t += ',';
-    t += '[';
-    appendRounded4(t, r.position_m.x);
-    t += ',';
-    appendRounded4(t, r.position_m.y);
-    t += ',';
-    appendRounded4(t, r.theta_rad);
-    t += ',';
-    appendRounded4(t, r.heading_rad);
-    t += r.platform_up ? ",1," : ",0,";
-    t += std::to_string(r.group);
-    t += ',';
-    t += std::to_string(r.load_seen);
-    t += ',';
-    appendRounded4(t, r.pvote);
-    t += ',';
-    appendRounded4(t, r.vvote.length());
-    t += ',';
-    appendRounded4(t, r.vvote.angle());
-    t += ']';
+    robots.push_back({num(r.position_m.x), num(r.position_m.y), num(r.theta_rad), num(r.heading_rad),
+                      r.platform_up ? 1 : 0, r.group, r.load_seen, num(r.pvote), num(r.vvote.length()),
+                      num(r.vvote.angle())});
   }
-  t += "],\"loads\":[";
+  Json loads = Json::array();
   for (std::size_t k = 0; k < world.loadCount(); ++k) {
     const LoadState& l = world.load(k);
-    if (k) t += ',';
-    t += '[';
-    appendRounded4(t, l.position_m.x);
-    t += ',';
-    appendRounded4(t, l.position_m.y);
-    t += ',';
-    appendRounded4(t, l.angle_rad);
-    t += ',';
-    t += std::to_string(static_cast<int>(l.status));
-    t += ']';
+    loads.push_back({num(l.position_m.x), num(l.position_m.y), num(l.angle_rad), static_cast<int>(l.status)});
   }
-  t += "]}\n";
+  Json line;
+  line["type"] = "step";
+  line["t"] = num(world.time_s());
+  line["phase"] = world.scoring() ? "control" : "explore";
+  line["robots"] = std::move(robots);
+  line["loads"] = std::move(loads);
+  text_ += bt::jsonText(line) + "\n";
 }
 
 void JsonLinesTrace::end(const Evaluation& result) {
-  const std::string run = toJson(result, 4);  // {"seed":..,"fitness":..,...}
-  text_ += "{\"type\":\"summary\"," + run.substr(1) + "\n";
+  Json summary = {{"type", "summary"}};
+  const Json run = toJsonValue(result, 4);
+  for (const auto& [key, value] : run.items()) summary[key] = value;
+  text_ += bt::jsonText(summary) + "\n";
 }
 
 bool JsonLinesTrace::write(const std::string& path, std::string* error) const {

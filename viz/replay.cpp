@@ -1,10 +1,9 @@
 #include "viz/replay.h"
 
-#include <charconv>
 #include <vector>
 
 #include "bt/file_io.h"
-#include "viz/json.h"
+#include "bt/json.h"
 #include "viz/scene_svg.h"
 #include "viz/svg_text.h"
 
@@ -44,61 +43,55 @@ std::string expand(std::string_view page, const std::vector<Field>& fields) {
   return out;
 }
 
-/// The shortest text that reads back as exactly `v` (JSON allows the exponent form).
-std::string exact(double v) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
-
 /// The trace as the page's script reads it: per step, robots as a flat [x,y,heading,platform,
 /// group, ...] list and loads as [x,y,angle,state, ...], metres and radians to 3 decimals.
-std::string traceData(const Trace& trace) {
+bt::Json traceData(const Trace& trace) {
   const TraceHeader& h = trace.header;
   const SceneLayout L = sceneLayout(h);
-  std::string out;
-  out.reserve(trace.steps.size() * (h.robots * 26 + h.loads.size() * 24 + 16) + 1024);
-  out += "{\"status\":" + jsonQuote(statusLine(trace));
-  out += ",\"robots\":" + std::to_string(h.robots);
-  out += ",\"loadIds\":[";
-  for (std::size_t i = 0; i < h.loads.size(); ++i) out += (i ? "," : "") + std::to_string(h.loads[i].id);
+  auto rounded = [](double v, int decimals) { return bt::jsonNumber(roundTo(v, decimals)); };
+  bt::Json data;
+  data["status"] = statusLine(trace);
+  data["robots"] = h.robots;
+  data["loadIds"] = bt::Json::array();
+  for (const TraceLoad& l : h.loads) data["loadIds"].push_back(l.id);
   // The layout goes in exactly (shortest round-trip text), so that the page computes the same
   // pixels as sceneSvg().
-  out += "],\"scale\":" + exact(L.scale_px_per_m) + ",\"ox\":" + exact(L.origin_x_px) + ",\"oy\":" + exact(L.origin_y_px);
-  out += ",\"palette\":[";
-  for (std::size_t i = 0; i < kGroupPalette.size(); ++i) out += (i ? "," : "") + jsonQuote(kGroupPalette[i]);
-  out += "],\"ungrouped\":" + jsonQuote(kUngroupedColour) + ",\"loadFillOpacity\":[";
-  for (std::size_t i = 0; i < kLoadFillOpacity.size(); ++i) out += (i ? "," : "") + formatNumber(kLoadFillOpacity[i], 2);
-  out += "],\n\"t\":[";
-  for (std::size_t k = 0; k < trace.steps.size(); ++k) out += (k ? "," : "") + formatNumber(trace.steps[k].t_s, 4);
-  out += "],\n\"control\":[";
-  for (std::size_t k = 0; k < trace.steps.size(); ++k) out += k ? (trace.steps[k].control ? ",1" : ",0") : (trace.steps[k].control ? "1" : "0");
-  out += "],\n\"R\":[";
-  for (std::size_t k = 0; k < trace.steps.size(); ++k) {
-    out += k ? ",\n[" : "\n[";
-    bool first = true;
-    for (const RobotSample& r : trace.steps[k].robots) {
-      if (!first) out += ',';
-      first = false;
-      out += formatNumber(r.x_m, 3) + "," + formatNumber(r.y_m, 3) + "," + formatNumber(r.heading_rad, 3) + "," +
-             std::to_string(r.platform) + "," + std::to_string(r.group);
+  data["scale"] = bt::jsonNumber(L.scale_px_per_m);
+  data["ox"] = bt::jsonNumber(L.origin_x_px);
+  data["oy"] = bt::jsonNumber(L.origin_y_px);
+  data["palette"] = bt::Json::array();
+  for (const auto& colour : kGroupPalette) data["palette"].push_back(std::string(colour));
+  data["ungrouped"] = std::string(kUngroupedColour);
+  data["loadFillOpacity"] = bt::Json::array();
+  for (const double o : kLoadFillOpacity) data["loadFillOpacity"].push_back(rounded(o, 2));
+  bt::Json times = bt::Json::array(), control = bt::Json::array(), robots = bt::Json::array(),
+           loads = bt::Json::array();
+  for (const TraceStep& step : trace.steps) {
+    times.push_back(rounded(step.t_s, 4));
+    control.push_back(step.control ? 1 : 0);
+    bt::Json r = bt::Json::array();
+    for (const RobotSample& robot : step.robots) {
+      r.push_back(rounded(robot.x_m, 3));
+      r.push_back(rounded(robot.y_m, 3));
+      r.push_back(rounded(robot.heading_rad, 3));
+      r.push_back(robot.platform);
+      r.push_back(robot.group);
     }
-    out += ']';
-  }
-  out += "],\n\"L\":[";
-  for (std::size_t k = 0; k < trace.steps.size(); ++k) {
-    out += k ? ",\n[" : "\n[";
-    bool first = true;
-    for (const LoadSample& l : trace.steps[k].loads) {
-      if (!first) out += ',';
-      first = false;
-      out += formatNumber(l.x_m, 3) + "," + formatNumber(l.y_m, 3) + "," + formatNumber(l.angle_rad, 3) + "," +
-             std::to_string(static_cast<int>(l.state));
+    robots.push_back(std::move(r));
+    bt::Json l = bt::Json::array();
+    for (const LoadSample& load : step.loads) {
+      l.push_back(rounded(load.x_m, 3));
+      l.push_back(rounded(load.y_m, 3));
+      l.push_back(rounded(load.angle_rad, 3));
+      l.push_back(static_cast<int>(load.state));
     }
-    out += ']';
+    loads.push_back(std::move(l));
   }
-  out += "]}";
-  return out;
+  data["t"] = std::move(times);
+  data["control"] = std::move(control);
+  data["R"] = std::move(robots);
+  data["L"] = std::move(loads);
+  return data;
 }
 
 std::string infoLine(const Trace& trace) {
@@ -121,7 +114,7 @@ std::string replayHtml(const Trace& trace, const std::string& title) {
                                     {"{{INFO}}", xmlEscape(infoLine(trace))},
                                     {"{{LAST_STEP}}", std::to_string(trace.steps.size() - 1)},
                                     {"{{SCENE}}", sceneSvg(trace, 0, false)},
-                                    {"{{DATA}}", traceData(trace)}});
+                                    {"{{DATA}}", bt::jsonTextForHtml(traceData(trace))}});
 }
 
 bool writeReplay(const Trace& trace, const std::string& path, std::string* error) {

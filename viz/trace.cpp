@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "bt/file_io.h"
-#include "viz/json.h"
+#include "bt/json.h"
 
 namespace swarmbt::viz {
 
@@ -25,18 +25,42 @@ struct LineError {
   std::string message;
 };
 
-const JsonValue& member(const JsonValue& object, std::string_view key) {
-  const JsonValue* value = object.find(key);
+using bt::Json;
+
+/// "null", "a boolean", "a number", "a string", "an array", "an object".
+std::string describe(const Json& value) {
+  switch (value.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::number_integer:
+    case Json::value_t::number_unsigned:
+    case Json::value_t::number_float: return "a number";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::object: return "an object";
+    default: return "no value";
+  }
+}
+
+/// The member named `key` of an object; nullptr when absent or not an object.
+const Json* find(const Json& object, std::string_view key) {
+  if (!object.is_object()) return nullptr;
+  const auto it = object.find(key);
+  return it == object.end() ? nullptr : &*it;
+}
+
+const Json& member(const Json& object, std::string_view key) {
+  const Json* value = find(object, key);
   if (!value) throw LineError{std::string(key), "missing"};
   return *value;
 }
 
-double number(const JsonValue& value, const std::string& path) {
-  if (!value.isNumber()) throw LineError{path, "expected a number, got " + std::string(describe(value.kind))};
-  return value.number;
+double number(const Json& value, const std::string& path) {
+  if (!value.is_number()) throw LineError{path, "expected a number, got " + describe(value)};
+  return value.get<double>();
 }
 
-int integer(const JsonValue& value, const std::string& path, int lo, int hi) {
+int integer(const Json& value, const std::string& path, int lo, int hi) {
   const double v = number(value, path);
   if (v != std::floor(v) || v < lo || v > hi)
     throw LineError{path, "expected a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) +
@@ -44,43 +68,48 @@ int integer(const JsonValue& value, const std::string& path, int lo, int hi) {
   return static_cast<int>(v);
 }
 
-const std::vector<JsonValue>& array(const JsonValue& value, const std::string& path) {
-  if (!value.isArray()) throw LineError{path, "expected an array, got " + std::string(describe(value.kind))};
-  return value.array;
+const Json& array(const Json& value, const std::string& path) {
+  if (!value.is_array()) throw LineError{path, "expected an array, got " + describe(value)};
+  return value;
 }
 
-bt::Vec2 point(const JsonValue& value, const std::string& path) {
-  const auto& xy = array(value, path);
+bt::Vec2 point(const Json& value, const std::string& path) {
+  const Json& xy = array(value, path);
   if (xy.size() != 2) throw LineError{path, "expected [x,y], got " + std::to_string(xy.size()) + " entries"};
   return {number(xy[0], path + "[0]"), number(xy[1], path + "[1]")};
 }
 
-std::vector<bt::Vec2> points(const JsonValue& value, const std::string& path) {
+std::vector<bt::Vec2> points(const Json& value, const std::string& path) {
   std::vector<bt::Vec2> out;
-  const auto& list = array(value, path);
+  const Json& list = array(value, path);
   for (std::size_t i = 0; i < list.size(); ++i) out.push_back(point(list[i], path + "[" + std::to_string(i) + "]"));
   return out;
 }
 
-double optionalNumber(const JsonValue& object, std::string_view key, double fallback) {
-  const JsonValue* value = object.find(key);
+double optionalNumber(const Json& object, std::string_view key, double fallback) {
+  const Json* value = find(object, key);
   return value ? number(*value, std::string(key)) : fallback;
 }
 
-TraceHeader readHeader(const JsonValue& line) {
+TraceHeader readHeader(const Json& line) {
   TraceHeader h;
   h.version = integer(member(line, "version"), "version", 0, 1000000);
   if (h.version != 1) throw LineError{"version", "this swarmbt reads trace version 1, got " + std::to_string(h.version)};
-  if (const JsonValue* s = line.find("scenario")) {
-    if (!s->isString()) throw LineError{"scenario", "expected a string"};
-    h.scenario = s->string;
+  if (const Json* s = find(line, "scenario")) {
+    if (!s->is_string()) throw LineError{"scenario", "expected a string"};
+    h.scenario = s->get<std::string>();
   }
-  if (const JsonValue* s = line.find("seed")) {
-    const double seed = number(*s, "seed");
-    if (seed < 0 || seed != std::floor(seed)) throw LineError{"seed", "expected a whole number >= 0"};
-    h.seed = static_cast<std::uint64_t>(seed);
+  if (const Json* s = find(line, "seed")) {
+    // Exact for every 64-bit seed; a seed written as a real number must be whole.
+    if (s->is_number_unsigned()) {
+      h.seed = s->get<std::uint64_t>();
+    } else {
+      const double seed = number(*s, "seed");
+      if (seed < 0 || seed != std::floor(seed)) throw LineError{"seed", "expected a whole number >= 0"};
+      h.seed = static_cast<std::uint64_t>(seed);
+    }
   }
-  const JsonValue& arena = member(line, "arena");
+  const Json& arena = member(line, "arena");
   h.xmin_m = number(member(arena, "xmin"), "arena.xmin");
   h.xmax_m = number(member(arena, "xmax"), "arena.xmax");
   h.ymin_m = number(member(arena, "ymin"), "arena.ymin");
@@ -92,7 +121,7 @@ TraceHeader readHeader(const JsonValue& line) {
   h.robot_radius_m = number(member(line, "robot_radius"), "robot_radius");
   if (!(h.robot_radius_m > 0)) throw LineError{"robot_radius", "must be > 0"};
   h.robots = integer(member(line, "robots"), "robots", 0, 100000);
-  const auto& loads = array(member(line, "loads"), "loads");
+  const Json& loads = array(member(line, "loads"), "loads");
   for (std::size_t i = 0; i < loads.size(); ++i) {
     const std::string path = "loads[" + std::to_string(i) + "]";
     TraceLoad load;
@@ -110,22 +139,22 @@ TraceHeader readHeader(const JsonValue& line) {
   return h;
 }
 
-TraceStep readStep(const JsonValue& line, const TraceHeader& header) {
+TraceStep readStep(const Json& line, const TraceHeader& header) {
   TraceStep step;
   step.t_s = number(member(line, "t"), "t");
-  const JsonValue& phase = member(line, "phase");
-  if (!phase.isString() || (phase.string != "explore" && phase.string != "control"))
+  const Json& phase = member(line, "phase");
+  if (!phase.is_string() || (phase != "explore" && phase != "control"))
     throw LineError{"phase", "expected \"explore\" or \"control\""};
-  step.control = phase.string == "control";
+  step.control = phase == "control";
 
-  const auto& robots = array(member(line, "robots"), "robots");
+  const Json& robots = array(member(line, "robots"), "robots");
   if (robots.size() != static_cast<std::size_t>(header.robots))
     throw LineError{"robots", "has " + std::to_string(robots.size()) + " entries, the header says " +
                                   std::to_string(header.robots)};
   step.robots.reserve(robots.size());
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const std::string path = "robots[" + std::to_string(i) + "]";
-    const auto& f = array(robots[i], path);
+    const Json& f = array(robots[i], path);
     if (f.size() < 6)
       throw LineError{path, "expected [x,y,theta,heading,platform,group,...], got " + std::to_string(f.size()) +
                                 " entries"};
@@ -144,13 +173,13 @@ TraceStep readStep(const JsonValue& line, const TraceHeader& header) {
     step.robots.push_back(r);
   }
 
-  const auto& loads = array(member(line, "loads"), "loads");
+  const Json& loads = array(member(line, "loads"), "loads");
   if (loads.size() != header.loads.size())
     throw LineError{"loads", "has " + std::to_string(loads.size()) + " entries, the header says " +
                                  std::to_string(header.loads.size())};
   for (std::size_t i = 0; i < loads.size(); ++i) {
     const std::string path = "loads[" + std::to_string(i) + "]";
-    const auto& f = array(loads[i], path);
+    const Json& f = array(loads[i], path);
     if (f.size() < 4)
       throw LineError{path, "expected [x,y,angle,state], got " + std::to_string(f.size()) + " entries"};
     LoadSample l;
@@ -163,12 +192,12 @@ TraceStep readStep(const JsonValue& line, const TraceHeader& header) {
   return step;
 }
 
-TraceSummary readSummary(const JsonValue& line) {
+TraceSummary readSummary(const Json& line) {
   TraceSummary s;
   s.fitness = optionalNumber(line, "fitness", 0.0);
   s.normalised = optionalNumber(line, "normalised", 0.0);
-  if (const JsonValue* v = line.find("lifted")) s.lifted = integer(*v, "lifted", 0, 1000000);
-  if (const JsonValue* v = line.find("delivered")) s.delivered = integer(*v, "delivered", 0, 1000000);
+  if (const Json* v = find(line, "lifted")) s.lifted = integer(*v, "lifted", 0, 1000000);
+  if (const Json* v = find(line, "delivered")) s.delivered = integer(*v, "delivered", 0, 1000000);
   return s;
 }
 
@@ -196,34 +225,35 @@ std::optional<Trace> parseTrace(std::string_view text, const std::string& file, 
     if (line.find_first_not_of(" \t") == std::string_view::npos) continue;  // blank lines are allowed
 
     std::string json_error;
-    const std::optional<JsonValue> value = parseJson(line, &json_error);
-    if (!value) {
+    const Json value = bt::parseJson(line, &json_error);
+    if (value.is_discarded()) {
       report(line_no, "", "not valid JSON: " + json_error);
       if (!have_header) break;
       continue;
     }
     try {
-      if (!value->isObject()) throw LineError{"", "expected a JSON object, got " + std::string(describe(value->kind))};
-      const JsonValue* type = value->find("type");
-      if (!type || !type->isString()) throw LineError{"type", "missing (\"header\", \"step\" or \"summary\")"};
+      if (!value.is_object()) throw LineError{"", "expected a JSON object, got " + describe(value)};
+      const Json* found = find(value, "type");
+      if (!found || !found->is_string()) throw LineError{"type", "missing (\"header\", \"step\" or \"summary\")"};
+      const std::string type = found->get<std::string>();
       if (!have_header) {
-        if (type->string != "header")
-          throw LineError{"type", "the first line of a trace must be the header, got \"" + type->string + "\""};
-        trace.header = readHeader(*value);
+        if (type != "header")
+          throw LineError{"type", "the first line of a trace must be the header, got \"" + type + "\""};
+        trace.header = readHeader(value);
         have_header = true;
       } else if (have_summary) {
         throw LineError{"", "text after the summary line " + std::to_string(summary_line)};
-      } else if (type->string == "step") {
-        TraceStep step = readStep(*value, trace.header);
+      } else if (type == "step") {
+        TraceStep step = readStep(value, trace.header);
         if (!trace.steps.empty() && !(step.t_s > trace.steps.back().t_s))
           throw LineError{"t", "times must increase: " + show(step.t_s) + " after " + show(trace.steps.back().t_s)};
         trace.steps.push_back(std::move(step));
-      } else if (type->string == "summary") {
-        trace.summary = readSummary(*value);
+      } else if (type == "summary") {
+        trace.summary = readSummary(value);
         have_summary = true;
         summary_line = line_no;
       } else {
-        throw LineError{"type", "expected \"step\" or \"summary\", got \"" + type->string + "\""};
+        throw LineError{"type", "expected \"step\" or \"summary\", got \"" + type + "\""};
       }
     } catch (const LineError& e) {
       report(line_no, e.path, e.message);

@@ -10,7 +10,7 @@
 #include "sim/evaluation.h"
 #include "sim/trace.h"
 #include "tests/sim/controllers.h"
-#include "viz/json.h"
+#include "bt/json.h"
 
 namespace swarmbt::sim {
 namespace {
@@ -46,30 +46,29 @@ TEST(SimulateCommand, JsonDoesNotDependOnThreads) {
   ASSERT_EQ(two.status, 0) << two.err;
   EXPECT_EQ(one.out, two.out);
   std::string why;
-  const auto doc = viz::parseJson(one.out, &why);
-  ASSERT_TRUE(doc) << why;
-  ASSERT_TRUE(doc->find("scenario") && doc->find("scenario")->isString());
-  EXPECT_EQ(doc->find("scenario")->string, "thesis");
-  const viz::JsonValue* runs = doc->find("runs");
-  ASSERT_TRUE(runs && runs->isArray());
-  ASSERT_EQ(runs->array.size(), 3u);
+  const bt::Json doc = bt::parseJson(one.out, &why);
+  ASSERT_FALSE(doc.is_discarded()) << why;
+  ASSERT_TRUE(doc.contains("scenario") && doc["scenario"].is_string());
+  EXPECT_EQ(doc["scenario"], "thesis");
+  ASSERT_TRUE(doc.contains("runs") && doc["runs"].is_array());
+  const bt::Json& runs = doc["runs"];
+  ASSERT_EQ(runs.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
-    const viz::JsonValue& run = runs->array[k];
-    EXPECT_EQ(run.find("seed")->number, static_cast<double>(k + 1));
+    const bt::Json& run = runs[k];
+    EXPECT_EQ(run["seed"].get<double>(), static_cast<double>(k + 1));
     for (const char* key : {"fitness", "normalised", "lifted", "delivered"})
-      EXPECT_TRUE(run.find(key) && run.find(key)->isNumber()) << key;
-    const viz::JsonValue* loads = run.find("loads");
-    ASSERT_TRUE(loads && loads->isArray());
-    ASSERT_EQ(loads->array.size(), 3u);
+      EXPECT_TRUE(run.contains(key) && run[key].is_number()) << key;
+    ASSERT_TRUE(run.contains("loads") && run["loads"].is_array());
+    const bt::Json& loads = run["loads"];
+    ASSERT_EQ(loads.size(), 3u);
     for (const char* key : {"id", "porters", "f1", "f2", "f3"})
-      EXPECT_TRUE(loads->array[0].find(key) && loads->array[0].find(key)->isNumber()) << key;
-    EXPECT_EQ(loads->array[0].find("lifted")->kind, viz::JsonValue::Kind::Bool);
-    EXPECT_TRUE(loads->array[0].find("delivered_at"));
+      EXPECT_TRUE(loads[0].contains(key) && loads[0][key].is_number()) << key;
+    EXPECT_TRUE(loads[0]["lifted"].is_boolean());
+    EXPECT_TRUE(loads[0].contains("delivered_at"));
   }
-  const viz::JsonValue* mean = doc->find("mean");
-  ASSERT_TRUE(mean && mean->isObject());
+  ASSERT_TRUE(doc.contains("mean") && doc["mean"].is_object());
   for (const char* key : {"fitness", "normalised", "lifted", "delivered"})
-    EXPECT_TRUE(mean->find(key) && mean->find(key)->isNumber()) << key;
+    EXPECT_TRUE(doc["mean"].contains(key) && doc["mean"][key].is_number()) << key;
 }
 
 TEST(SimulateCommand, TraceIsBitIdenticalWhateverTheThreads) {

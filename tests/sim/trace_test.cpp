@@ -23,12 +23,7 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-TEST(NumberFormat, RoundedAndShortest) {
-  EXPECT_EQ(formatRounded(1.57079632), "1.5708");
-  EXPECT_EQ(formatRounded(2.5), "2.5");
-  EXPECT_EQ(formatRounded(-0.00001), "0");
-  EXPECT_EQ(formatRounded(-1.23456), "-1.2346");
-  EXPECT_EQ(formatRounded(10.0), "10");
+TEST(NumberFormat, Shortest) {
   EXPECT_EQ(formatShortest(0.1), "0.1");
   EXPECT_EQ(formatShortest(-0.0), "0");
   EXPECT_EQ(formatShortest(1e-7), "1e-07");

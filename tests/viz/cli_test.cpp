@@ -42,7 +42,7 @@ TEST_F(VizCommands, ReplayNamesTheBadLines) {
   const auto r = runCommand(kExe + " replay " + shellQuote(kData + "bad_steps.trace") + " -o " +
                             shellQuote(dir_.file("x.html")));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.output, kData + "bad_steps.trace:2: not valid JSON: column 23: expected ',' or '}' in an object\n" + kData +
+  EXPECT_EQ(r.output, kData + "bad_steps.trace:2: not valid JSON: column 29: syntax error while parsing object - unexpected string literal; expected '}'\n" + kData +
                           "bad_steps.trace:3: robots: has 1 entries, the header says 2\n");
   EXPECT_FALSE(std::filesystem::exists(dir_.file("x.html")));
   EXPECT_NE(runCommand(kExe + " replay " + shellQuote(trace_)).exit_code, 0) << "-o is required";

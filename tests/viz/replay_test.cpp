@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "bt/json.h"
 #include "tests/viz/fixture_trace.h"
 #include "tests/viz/test_util.h"
-#include "viz/json.h"
 #include "viz/scene_svg.h"
 #include "viz/svg_text.h"
 
@@ -25,14 +25,14 @@ std::size_t count(const std::string& text, const std::string& what) {
 }
 
 /// The JSON the page's script reads.
-JsonValue embeddedData(const std::string& html) {
+bt::Json embeddedData(const std::string& html) {
   const std::string open = "<script id=\"trace-data\" type=\"application/json\">";
   const std::size_t from = html.find(open) + open.size();
   const std::string json = html.substr(from, html.find("</script>", from) - from);
   std::string error;
-  auto data = parseJson(json, &error);
-  EXPECT_TRUE(data.has_value()) << error;
-  return data ? *data : JsonValue{};
+  bt::Json data = bt::parseJson(json, &error);
+  EXPECT_FALSE(data.is_discarded()) << error;
+  return data.is_discarded() ? bt::Json{} : data;
 }
 
 TEST(ReplayPage, IsOneSelfContainedFile) {
@@ -60,40 +60,40 @@ TEST(ReplayPage, DrawsTheFirstFrameAsTheSnapshotDoes) {
 
 TEST(ReplayPage, EmbedsTheTraceRoundedToMillimetres) {
   const Trace trace = load();
-  const JsonValue data = embeddedData(replayHtml(trace, "run.trace"));
-  EXPECT_EQ(data.find("status")->string, "4 robots, 2 loads, 10.0 s");
-  EXPECT_EQ(data.find("robots")->number, 4);
-  ASSERT_EQ(data.find("loadIds")->array.size(), 2u);
-  EXPECT_EQ(data.find("loadIds")->array[1].number, 2);
-  EXPECT_EQ(data.find("scale")->number, 100);
-  EXPECT_EQ(data.find("ox")->number, 270);
-  EXPECT_EQ(data.find("oy")->number, 300);
-  EXPECT_EQ(data.find("palette")->array.size(), kGroupPalette.size());
-  const auto& t = data.find("t")->array;
-  const auto& control = data.find("control")->array;
-  const auto& R = data.find("R")->array;
-  const auto& L = data.find("L")->array;
+  const bt::Json data = embeddedData(replayHtml(trace, "run.trace"));
+  EXPECT_EQ(data.at("status").get<std::string>(), "4 robots, 2 loads, 10.0 s");
+  EXPECT_EQ(data.at("robots").get<double>(), 4);
+  ASSERT_EQ(data.at("loadIds").size(), 2u);
+  EXPECT_EQ(data.at("loadIds")[1].get<double>(), 2);
+  EXPECT_EQ(data.at("scale").get<double>(), 100);
+  EXPECT_EQ(data.at("ox").get<double>(), 270);
+  EXPECT_EQ(data.at("oy").get<double>(), 300);
+  EXPECT_EQ(data.at("palette").size(), kGroupPalette.size());
+  const auto& t = data.at("t");
+  const auto& control = data.at("control");
+  const auto& R = data.at("R");
+  const auto& L = data.at("L");
   ASSERT_EQ(t.size(), trace.steps.size());
   ASSERT_EQ(control.size(), trace.steps.size());
   ASSERT_EQ(R.size(), trace.steps.size());
   ASSERT_EQ(L.size(), trace.steps.size());
   for (std::size_t k = 0; k < trace.steps.size(); ++k) {
     const TraceStep& s = trace.steps[k];
-    EXPECT_EQ(t[k].number, s.t_s);
-    EXPECT_EQ(control[k].number, s.control ? 1 : 0);
-    ASSERT_EQ(R[k].array.size(), 5 * s.robots.size());
+    EXPECT_EQ(t[k].get<double>(), s.t_s);
+    EXPECT_EQ(control[k].get<double>(), s.control ? 1 : 0);
+    ASSERT_EQ(R[k].size(), 5 * s.robots.size());
     for (std::size_t i = 0; i < s.robots.size(); ++i) {
-      EXPECT_EQ(R[k].array[5 * i].number, roundTo(s.robots[i].x_m, 3));
-      EXPECT_EQ(R[k].array[5 * i + 1].number, roundTo(s.robots[i].y_m, 3));
-      EXPECT_EQ(R[k].array[5 * i + 2].number, roundTo(s.robots[i].heading_rad, 3));
-      EXPECT_EQ(R[k].array[5 * i + 3].number, s.robots[i].platform);
-      EXPECT_EQ(R[k].array[5 * i + 4].number, s.robots[i].group);
+      EXPECT_EQ(R[k][5 * i].get<double>(), roundTo(s.robots[i].x_m, 3));
+      EXPECT_EQ(R[k][5 * i + 1].get<double>(), roundTo(s.robots[i].y_m, 3));
+      EXPECT_EQ(R[k][5 * i + 2].get<double>(), roundTo(s.robots[i].heading_rad, 3));
+      EXPECT_EQ(R[k][5 * i + 3].get<double>(), s.robots[i].platform);
+      EXPECT_EQ(R[k][5 * i + 4].get<double>(), s.robots[i].group);
     }
-    ASSERT_EQ(L[k].array.size(), 4 * s.loads.size());
+    ASSERT_EQ(L[k].size(), 4 * s.loads.size());
     for (std::size_t j = 0; j < s.loads.size(); ++j) {
-      EXPECT_EQ(L[k].array[4 * j].number, roundTo(s.loads[j].x_m, 3));
-      EXPECT_EQ(L[k].array[4 * j + 2].number, roundTo(s.loads[j].angle_rad, 3));
-      EXPECT_EQ(L[k].array[4 * j + 3].number, static_cast<int>(s.loads[j].state));
+      EXPECT_EQ(L[k][4 * j].get<double>(), roundTo(s.loads[j].x_m, 3));
+      EXPECT_EQ(L[k][4 * j + 2].get<double>(), roundTo(s.loads[j].angle_rad, 3));
+      EXPECT_EQ(L[k][4 * j + 3].get<double>(), static_cast<int>(s.loads[j].state));
     }
   }
 }
@@ -106,10 +106,10 @@ TEST(ReplayPage, EmbedsTheLayoutExactly) {
   trace.header.xmax_m = 3.5;
   const SceneLayout L = sceneLayout(trace.header);
   ASSERT_NE(roundTo(L.scale_px_per_m, 2), L.scale_px_per_m);
-  const JsonValue data = embeddedData(replayHtml(trace, "run.trace"));
-  EXPECT_EQ(data.find("scale")->number, L.scale_px_per_m);
-  EXPECT_EQ(data.find("ox")->number, L.origin_x_px);
-  EXPECT_EQ(data.find("oy")->number, L.origin_y_px);
+  const bt::Json data = embeddedData(replayHtml(trace, "run.trace"));
+  EXPECT_EQ(data.at("scale").get<double>(), L.scale_px_per_m);
+  EXPECT_EQ(data.at("ox").get<double>(), L.origin_x_px);
+  EXPECT_EQ(data.at("oy").get<double>(), L.origin_y_px);
 }
 
 TEST(ReplayPage, AThesisLengthRunOfSixteenRobotsIsSmallEnoughToMail) {

@@ -110,7 +110,7 @@ TEST(TraceReader, ReportsEachBadLineWithFileAndLine) {
   EXPECT_FALSE(readTrace(kData + "bad_steps.trace", diagnostics).has_value());
   ASSERT_EQ(diagnostics.size(), 2u);
   EXPECT_EQ(diagnostics[0].format(),
-            kData + "bad_steps.trace:2: not valid JSON: column 23: expected ',' or '}' in an object");
+            kData + "bad_steps.trace:2: not valid JSON: column 29: syntax error while parsing object - unexpected string literal; expected '}'");
   EXPECT_EQ(diagnostics[1].format(), kData + "bad_steps.trace:3: robots: has 1 entries, the header says 2");
 }
 
@@ -171,7 +171,7 @@ TEST(TraceReader, ExplainsWhatIsWrongInTheHeader) {
   bt::Diagnostics diagnostics;
   EXPECT_FALSE(parseTrace("{\"type\":\"header\"\n{]\n", "t.trace", diagnostics).has_value());
   ASSERT_EQ(diagnostics.size(), 1u);
-  EXPECT_EQ(diagnostics[0].format(), "t.trace:1: not valid JSON: column 17: expected ',' or '}' in an object");
+  EXPECT_EQ(diagnostics[0].format(), "t.trace:1: not valid JSON: column 17: syntax error while parsing object - unexpected end of input; expected '}'");
 }
 
 TEST(TraceReader, CollectsAtMostTwentyDiagnostics) {
