@@ -20,6 +20,8 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
+include(cmake/install.cmake)  # swarmbt_public(): the installed targets and headers
+
 # One library per top-level folder; the link graph enforces the dependency direction
 # bt <- nodes <- xml <- gp, and bt/nodes <- sim.
 add_subdirectory(bt)
@@ -30,6 +32,7 @@ add_subdirectory(gp)
 add_subdirectory(viz)
 add_subdirectory(app)
 add_subdirectory(groot_templates)
+swarmbt_install_package()
 
 if(SWARMBT_TESTS)
   enable_testing()

@@ -19,7 +19,7 @@
 #include "gp/run.h"
 #include "sim/evaluation.h"
 #include "sim/scenario.h"
-#include "xml/builder.h"
+#include "xml/controller.h"
 
 namespace swarmbt::app {
 namespace {
@@ -35,8 +35,6 @@ struct EvolveOptions {
   bool resume = false;
   std::vector<std::string> libraries;
 };
-
-constexpr const char* kExplorationTree = R"(<BehaviorTree ID="MainTree"><Exploration/></BehaviorTree>)";
 
 std::string fixed(double v, int decimals = 3) {
   char buf[64];
@@ -208,24 +206,17 @@ int runEvolve(const EvolveOptions& o) {
   bt::Diagnostics problems;
 
   // The fitness: the simulator with every robot running the framed genome.
-  auto exploreDoc = xml::readTreeText(kExplorationTree, "<exploration>", *library, problems);
-  if (!exploreDoc) {
+  const auto exploration = xml::Controller::exploration(problems, library);
+  if (!exploration) {
     printDiagnostics(problems);
     return fail("the behaviour library has no usable Exploration behaviour");
   }
-  auto explorationTree = std::make_shared<const xml::TreeDocument>(std::move(*exploreDoc));
-  const sim::ControllerFactory explore = [explorationTree, library](std::size_t, std::uint64_t seed) {
-    bt::Diagnostics ignored;
-    return xml::buildTree(*explorationTree, *library, seed, ignored);
-  };
+  const sim::ControllerFactory explore = exploration->factory();
   const auto sharedScenario = std::make_shared<const sim::Scenario>(scenario);
   const gp::FitnessFunction fitness = [sharedScenario, explore, library](const tinyxml2::XMLElement& controller,
                                                                          std::uint64_t seed) {
-    const sim::ControllerFactory factory = [&controller, &library](std::size_t, std::uint64_t robotSeed) {
-      bt::Diagnostics ignored;  // every genome the GP makes builds (tests/gp check this)
-      return xml::buildTree(controller, *library, robotSeed, ignored, "genome");
-    };
-    const sim::Evaluation e = sim::evaluate(*sharedScenario, explore, factory, seed);
+    // Every genome the GP makes builds (tests/gp check this).
+    const sim::Evaluation e = sim::evaluate(*sharedScenario, explore, xml::elementFactory(controller, library), seed);
     return gp::FitnessResult{e.fitness, e.normalised};
   };
 

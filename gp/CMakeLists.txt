@@ -4,3 +4,4 @@
 add_library(swarmbt_gp config.cpp crossover.cpp evaluation.cpp frame.cpp generation.cpp genome.cpp
             initialisation.cpp mutation.cpp primitive_set.cpp run.cpp selection.cpp)
 target_link_libraries(swarmbt_gp PUBLIC swarmbt_xml Threads::Threads)
+swarmbt_public(swarmbt_gp gp config.h evaluation.h frame.h genome.h primitive_set.h run.h)

@@ -4,3 +4,4 @@ add_library(swarmbt_sim evaluation.cpp kinematics.cpp load_geometry.cpp number_f
             trace.cpp world.cpp world_sensing.cpp)
 target_link_libraries(swarmbt_sim PUBLIC swarmbt_nodes swarmbt_bt PRIVATE box2d::box2d Eigen3::Eigen
                       tinyxml2::tinyxml2 Threads::Threads)
+swarmbt_public(swarmbt_sim sim evaluation.h scenario.h stage_times.h trace.h)

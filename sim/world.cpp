@@ -9,6 +9,7 @@
 
 #include "bt/random.h"
 #include "nodes/robot_blackboard.h"
+#include "nodes/robot_io.h"
 #include "sim/kinematics.h"
 
 namespace swarmbt::sim {
@@ -225,18 +226,11 @@ void World::control(std::span<bt::Tree* const> controllers) {
       setVote(i, 0.0, {});
       continue;
     }
-    bt::Blackboard& bb = tree->blackboard();
     const Percept& p = r.percept;
-    bb.vector(nodes::kVprox) = p.vprox;
-    bb.vector(nodes::kVattr) = p.vattr;
-    bb.vector(nodes::kVrecr) = p.vrecr;
-    bb.vector(nodes::kVhome) = p.vhome;
-    bb.vector(nodes::kVlift) = p.vlift;
-    bb.scalar(nodes::kSn) = p.neighbours;
-    bb.scalar(nodes::kSr) = p.recruiters;
-    bb.scalar(nodes::kSp) = p.porters;
-    tree->tick();
-    setVote(i, bb.scalar(nodes::kPvote), bb.vector(nodes::kVvote));
+    const nodes::RobotVotes votes = nodes::tickRobot(
+        *tree, {p.vprox, p.vattr, p.vrecr, p.vhome, p.vlift, static_cast<double>(p.neighbours),
+                static_cast<double>(p.recruiters), static_cast<double>(p.porters)});
+    setVote(i, votes.pvote, votes.vvote);
   }
 }
 

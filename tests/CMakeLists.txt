@@ -2,7 +2,7 @@
 # Tests find fixtures through SWARMBT_SOURCE_DIR (tests/data/, examples/) and the built
 # command-line program through SWARMBT_EXE.
 include(GoogleTest)
-set(SWARMBT_TEST_MODULES bt nodes xml groot sim gp viz app)
+set(SWARMBT_TEST_MODULES bt nodes xml groot sim gp viz app api)
 foreach(module ${SWARMBT_TEST_MODULES})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT sources)
@@ -22,3 +22,9 @@ foreach(module ${SWARMBT_TEST_MODULES})
   add_dependencies(${target} swarmbt)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# tests/api checks that the installed headers (swarmbt_public() in cmake/install.cmake) include
+# no internal header.
+get_property(public_headers GLOBAL PROPERTY SWARMBT_PUBLIC_HEADERS)
+string(JOIN "," public_headers_text ${public_headers})
+target_compile_definitions(swarmbt_test_api PRIVATE SWARMBT_PUBLIC_HEADERS="${public_headers_text}")
