@@ -17,7 +17,10 @@ find_package(tinyxml2 REQUIRED)
 find_package(box2d REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+
+include(cmake/install.cmake)  # swarmbt_public(): the installed targets and headers
 
 # One library per top-level folder; the link graph enforces the dependency direction
 # bt <- nodes <- xml <- gp, and bt/nodes <- sim.
@@ -29,6 +32,7 @@ add_subdirectory(gp)
 add_subdirectory(viz)
 add_subdirectory(app)
 add_subdirectory(groot_templates)
+swarmbt_install_package()
 
 if(SWARMBT_TESTS)
   enable_testing()

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "bt/tree.h"
 #include "sim/scenario.h"
 #include "sim/stage_times.h"
@@ -83,11 +85,18 @@ struct MeanEvaluation {
 };
 MeanEvaluation mean(std::span<const Evaluation> runs);
 
-/// One run as a JSON object (the shape of `swarmbt simulate --json`'s runs, and the trace
-/// summary's fields): {"seed":1,"fitness":F,"normalised":x,"lifted":n,"delivered":n,"loads":[...]}.
-/// `decimals` < 0 writes the shortest exact form of every number, else rounds. `with_task` adds
-/// the task objective: "task" after "delivered", and "progress" and "task" at the end of each
-/// load (the trace summary leaves them out).
-std::string toJson(const Evaluation& evaluation, int decimals = -1, bool with_task = false);
+/// One run as a JSON object, the one place that says what a run's JSON holds (the shape of
+/// `swarmbt simulate --json`'s runs, and the trace summary's fields):
+/// {"seed":1,"fitness":F,"normalised":x,"lifted":n,"delivered":n,"loads":[...]}.
+/// `decimals` < 0 writes the shortest exact form of every number, else rounds (bt/json.h).
+/// `with_task` adds the task objective: "task" after "delivered", and "progress" and "task" at
+/// the end of each load (`simulate --json` has them; the trace summary leaves them out).
+nlohmann::ordered_json toJsonValue(const Evaluation& evaluation, int decimals = -1, bool with_task = false);
+/// toJsonValue() as one line of text.
+std::string toJson(const Evaluation& evaluation, int decimals = -1);
+
+/// The mean as a JSON object {"fitness":..,"normalised":..,"lifted":..,"delivered":..,"task":..},
+/// numbers exact.
+nlohmann::ordered_json toJsonValue(const MeanEvaluation& mean);
 
 }  // namespace swarmbt::sim
