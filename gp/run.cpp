@@ -405,7 +405,7 @@ RunOutcome runEvolution(const RunSettings& s) {
           const Validated& v = st.validated.at(population[i].genome.text(library));
           // A seed tree is a controller known to work: in a seeded run best.xml changes only
           // for one that is better beyond the noise of the validation seeds.
-          const bool better = config.seed_tree ? clearlyBetter(v, st.best_validation)
+          const bool better = config.seed_tree ? clearlyBetter(v, st.best_validation, kSeedReplacementZ)
                                                : v.fitness > st.best_validation.fitness;
           if (!st.best || better) {
             take(i);

@@ -24,7 +24,7 @@ bool overlaps(std::span<const std::uint64_t> seeds, std::span<const std::uint64_
   return std::any_of(seeds.begin(), seeds.end(), [&](std::uint64_t s) { return v.count(s) > 0; });
 }
 
-bool clearlyBetter(const Validated& a, const Validated& b) {
+bool clearlyBetter(const Validated& a, const Validated& b, double z) {
   const std::size_t n = a.runs.size();
   if (n < 2 || b.runs.size() != n) return a.fitness > b.fitness;
   double mean = 0;
@@ -33,7 +33,7 @@ bool clearlyBetter(const Validated& a, const Validated& b) {
   double var = 0;
   for (std::size_t k = 0; k < n; ++k) var += (a.runs[k] - b.runs[k] - mean) * (a.runs[k] - b.runs[k] - mean);
   const double se = std::sqrt(var / static_cast<double>(n - 1) / static_cast<double>(n));
-  return mean > se;
+  return mean > z * se;
 }
 
 std::vector<std::size_t> validationCandidates(const std::vector<Individual>& evaluated, int top,

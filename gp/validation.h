@@ -22,10 +22,16 @@ struct Validated {
 };
 
 /// Whether `a` is better than `b` on the validation seeds beyond their noise: the mean of the
-/// paired differences a_k − b_k exceeds its standard error sd/√V (sample standard deviation),
-/// or, when every difference is the same, is above 0. Without per-seed values (a state written
-/// before they were kept), whether a's mean is higher.
-bool clearlyBetter(const Validated& a, const Validated& b);
+/// paired differences a_k − b_k exceeds `z` times its standard error sd/√V (sample standard
+/// deviation), or, when every difference is the same, is above 0. Without per-seed values (a
+/// state written before they were kept), whether a's mean is higher.
+bool clearlyBetter(const Validated& a, const Validated& b, double z);
+
+/// The z a candidate needs to replace best.xml in a seeded run. A run validates dozens of
+/// genomes, so a threshold of one or two standard errors is passed by luck: at z = 2, 30
+/// generations from examples/gp/seed.xml replaced the seed by a variant 0.036 better on the 16
+/// validation seeds that was 0.016 worse on 20 others.
+inline constexpr double kSeedReplacementZ = 3.0;
 
 /// Validation results by canonical genome text.
 using ValidationRecord = std::map<std::string, Validated>;

@@ -95,20 +95,23 @@ TEST(Validate, SimulatesEachGenomeOnceOnTheValidationSeeds) {
   EXPECT_EQ(calls.load(), 10);
 }
 
-TEST(ClearlyBetter, NeedsThePairedDifferenceToExceedItsStandardError) {
+TEST(ClearlyBetter, NeedsThePairedDifferenceToExceedZStandardErrors) {
   const gp::Validated base{0.5, 0.5, 2, {0.4, 0.5, 0.6, 0.5}};
-  // Differences 0.1, 0.1, 0.1, 0.1: no noise, better.
-  EXPECT_TRUE(gp::clearlyBetter({0.6, 0.6, 2, {0.5, 0.6, 0.7, 0.6}}, base));
-  // Differences 0.3, -0.1, 0.1, -0.1: mean 0.05, sd 0.1915, se 0.0957: not clearly better.
-  EXPECT_FALSE(gp::clearlyBetter({0.55, 0.55, 2, {0.7, 0.4, 0.7, 0.4}}, base));
-  // Differences 0.2, 0.1, 0.15, 0.05: mean 0.125, se 0.0323: better.
-  EXPECT_TRUE(gp::clearlyBetter({0.625, 0.625, 2, {0.6, 0.6, 0.75, 0.55}}, base));
+  // Differences 0.1, 0.1, 0.1, 0.1: no noise, better at any z.
+  EXPECT_TRUE(gp::clearlyBetter({0.6, 0.6, 2, {0.5, 0.6, 0.7, 0.6}}, base, 3.0));
+  // Differences 0.3, -0.1, 0.1, -0.1: mean 0.05, sd 0.1915, se 0.0957 (z = 0.52).
+  EXPECT_FALSE(gp::clearlyBetter({0.55, 0.55, 2, {0.7, 0.4, 0.7, 0.4}}, base, 0.6));
+  EXPECT_TRUE(gp::clearlyBetter({0.55, 0.55, 2, {0.7, 0.4, 0.7, 0.4}}, base, 0.5 * 0.05 / 0.0957));
+  // Differences 0.2, 0.1, 0.15, 0.05: mean 0.125, se 0.0323 (z = 3.87).
+  const gp::Validated better{0.625, 0.625, 2, {0.6, 0.6, 0.75, 0.55}};
+  EXPECT_TRUE(gp::clearlyBetter(better, base, gp::kSeedReplacementZ));
+  EXPECT_FALSE(gp::clearlyBetter(better, base, 4.0));
   // Equal, or worse: never.
-  EXPECT_FALSE(gp::clearlyBetter(base, base));
-  EXPECT_FALSE(gp::clearlyBetter({0.4, 0.4, 2, {0.3, 0.4, 0.5, 0.4}}, base));
+  EXPECT_FALSE(gp::clearlyBetter(base, base, 0.0));
+  EXPECT_FALSE(gp::clearlyBetter({0.4, 0.4, 2, {0.3, 0.4, 0.5, 0.4}}, base, 0.0));
   // Without per-seed values: the means.
-  EXPECT_TRUE(gp::clearlyBetter({0.51, 0.51, 2, {}}, {0.5, 0.5, 2, {}}));
-  EXPECT_FALSE(gp::clearlyBetter({0.5, 0.5, 2, {}}, {0.5, 0.5, 2, {}}));
+  EXPECT_TRUE(gp::clearlyBetter({0.51, 0.51, 2, {}}, {0.5, 0.5, 2, {}}, 3.0));
+  EXPECT_FALSE(gp::clearlyBetter({0.5, 0.5, 2, {}}, {0.5, 0.5, 2, {}}, 3.0));
 }
 
 gp::GpConfig validatingConfig(int generations, int threads) {
