@@ -252,6 +252,7 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
       a.real("p_delete", c.p_delete, 0, 1);
       a.choice("insert", c.insert, kInsertShapes);
       a.boolean("distinct", c.distinct);
+      a.boolean("simplify", c.simplify);
     } else if (name == "objective") {
       Attributes a(*e, file, out);
       a.choice("name", c.objective, kObjectives);
@@ -373,7 +374,8 @@ std::string writeConfigText(const GpConfig& c, const xml::BehaviourLibrary& libr
   s += "  <breeding elite=\"" + std::to_string(c.elite) + "\" crossover_fraction=\"" + real(c.crossover_fraction) +
        "\" p_inner=\"" + real(c.p_inner) + "\" p_param=\"" + real(c.p_param) + "\" p_point=\"" + real(c.p_point) +
        "\" p_subtree=\"" + real(c.p_subtree) + "\" p_insert=\"" + real(c.p_insert) + "\" p_delete=\"" +
-       real(c.p_delete) + "\" insert=\"" + c.insert + "\" distinct=\"" + (c.distinct ? "true" : "false") + "\"/>\n";
+       real(c.p_delete) + "\" insert=\"" + c.insert + "\" distinct=\"" + (c.distinct ? "true" : "false") + "\"" +
+       (c.simplify ? " simplify=\"true\"" : "") + "/>\n";
   s += "  <bloat parsimony=\"" + c.parsimony + "\" max_size=\"" + std::to_string(c.max_size) + "\"/>\n";
   s += "  <depth init_min=\"" + std::to_string(c.init_depth_min) + "\" init_max=\"" + std::to_string(c.init_depth_max) +
        "\" max=\"" + std::to_string(c.max_depth) + "\" subtree_max=\"" + std::to_string(c.subtree_depth_max) + "\"/>\n";

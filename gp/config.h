@@ -36,6 +36,7 @@ struct GpConfig {
   double p_delete = 0.0;             ///< deletion mutation of a crossover offspring
   std::string insert = "subtree";    ///< what insertion adds: "subtree" or "rule" (InsertShape)
   bool distinct = false;             ///< no two offspring of a generation alike (re-mutated until new)
+  bool simplify = false;             ///< offspring simplified (simplification.h) before the size limit
 
   // <objective>: what the simulator scores (the app maps the name to a fitness function)
   std::string objective = "thesis";  ///< "thesis" (SPEC §10 F) or "task" (sim/task_objective.h)

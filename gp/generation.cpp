@@ -9,6 +9,7 @@
 #include "gp/initialisation.h"
 #include "gp/mutation.h"
 #include "gp/selection.h"
+#include "gp/simplification.h"
 #include "gp/structure_mutation.h"
 
 namespace swarmbt::gp {
@@ -61,12 +62,17 @@ std::vector<Individual> initialPopulation(const GpConfig& config, const Primitiv
   std::vector<Individual> population;
   if (config.seed_tree) {
     population.push_back(fresh(*config.seed_tree, "seed", set));
-    for (int i = 1; i < config.population; ++i)
-      population.push_back(fresh(seedVariant(population[0].genome, config, set, rng), "variant", set));
+    for (int i = 1; i < config.population; ++i) {
+      Genome variant = seedVariant(population[0].genome, config, set, rng);
+      if (config.simplify) simplify(variant, set.library());
+      population.push_back(fresh(std::move(variant), "variant", set));
+    }
     return population;
   }
-  for (Genome& g : rampedHalfAndHalf(set, config.population, config.init_depth_min, config.init_depth_max, rng))
+  for (Genome& g : rampedHalfAndHalf(set, config.population, config.init_depth_min, config.init_depth_max, rng)) {
+    if (config.simplify) simplify(g, set.library());
     population.push_back(fresh(std::move(g), "random", set));
+  }
   return population;
 }
 
@@ -95,6 +101,7 @@ std::vector<Individual> nextGeneration(const std::vector<Individual>& evaluated,
       std::string text = genome.text(set.library());
       for (int attempt = 0; attempt < 10 && texts.count(text); ++attempt) {
         Genome variant = seedVariant(genome, config, set, rng);
+        if (config.simplify) simplify(variant, set.library());
         if (config.max_size > 0 && variant.size() > config.max_size) continue;  // too large: another try
         genome = std::move(variant);
         text = genome.text(set.library());
@@ -118,6 +125,7 @@ std::vector<Individual> nextGeneration(const std::vector<Individual>& evaluated,
     if (config.p_insert > 0 && rng.bernoulli(config.p_insert))
       mutateInsert(child, set, config.subtree_depth_max, config.max_depth, rng, insertShape(config));
     if (config.p_delete > 0 && rng.bernoulli(config.p_delete)) mutateDelete(child, set, rng);
+    if (config.simplify) simplify(child, set.library());
     if (config.max_size > 0 && child.size() > config.max_size) child = a;  // too large: the first parent instead
     add(std::move(child), "crossover");
   }

@@ -31,6 +31,8 @@ std::vector<Individual> initialPopulation(const GpConfig& config, const Primitiv
 /// generation. Offspring are canonicalised (Genome::canonicalise). With max_size, a crossover
 /// offspring larger than that is replaced by its first parent; with distinct, an offspring
 /// equal to an earlier one of the same generation is mutated until it differs (seedVariant).
+/// With simplify, every crossover offspring and re-mutation is simplified (simplification.h)
+/// before the size limit is checked, and so is generation 0 but a seed tree.
 std::vector<Individual> nextGeneration(const std::vector<Individual>& evaluated, const GpConfig& config,
                                        const PrimitiveSet& set, bt::Rng& rng);
 

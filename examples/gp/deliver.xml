@@ -11,7 +11,10 @@
     covered ones; sooner is better (sim/task_objective.h);
   - best.xml chosen on 16 validation seeds that selection never sees;
   - rule insertion: a mutation that adds "if condition, do action" branches, the unit a
-    behaviour tree is made of; branch deletion; every offspring distinct from the others;
+    behaviour tree is made of, in 8 of 10 crossover offspring; branch deletion; every offspring distinct
+    from the others;
+  - every offspring simplified (what can never run and nodes that change nothing removed, its
+    behaviour kept exactly), so that the size limit leaves room for the next rule;
   - no covariant parsimony (it cancels the advantage of any improvement that needs a larger
     tree, which made thesis runs collapse), a size limit instead;
   - the primitive set of the behaviour library: its behaviours and conditions (as in the
@@ -26,7 +29,7 @@
   <objective name="task"/>
   <scenario t_sim="120.000" t_explore="10.000"/>
   <breeding elite="3" crossover_fraction="0.800" p_inner="0.900" p_param="0.200" p_point="0.200" p_subtree="0.200"
-            p_insert="0.500" p_delete="0.150" insert="rule" distinct="true"/>
+            p_insert="0.800" p_delete="0.150" insert="rule" distinct="true" simplify="true"/>
   <bloat parsimony="none" max_size="30"/>
   <depth init_min="1" init_max="2" max="6" subtree_max="2"/>
   <primitives max_children="4">

@@ -41,6 +41,7 @@ void expectSame(const gp::GpConfig& a, const gp::GpConfig& b) {
   EXPECT_EQ(a.p_insert, b.p_insert);
   EXPECT_EQ(a.p_delete, b.p_delete);
   EXPECT_EQ(a.distinct, b.distinct);
+  EXPECT_EQ(a.simplify, b.simplify);
   EXPECT_EQ(a.insert, b.insert);
   EXPECT_EQ(a.objective, b.objective);
   EXPECT_EQ(a.parsimony, b.parsimony);
@@ -104,6 +105,7 @@ TEST(ConfigTest, WrittenFileReadsBackExactly) {
   c.p_insert = 0.25;
   c.p_delete = 0.125;
   c.distinct = true;
+  c.simplify = true;
   c.insert = "rule";
   c.objective = "task";
   c.parsimony = "none";
@@ -153,7 +155,7 @@ TEST(ConfigTest, ErrorsNameFileLineElementAndWhatWasExpected) {
                 "c.xml:2: /evolution/run: evals must be an integer in 1..1000000, got \"0\"",
                 "c.xml:3: /evolution/breeding: p_inner must be a number in [0.000, 1.000], got \"1.5\"",
                 "c.xml:3: /evolution/breeding: unknown attribute elitism (expected elite, crossover_fraction, "
-                "p_inner, p_param, p_point, p_subtree, p_insert, p_delete, insert, distinct)",
+                "p_inner, p_param, p_point, p_subtree, p_insert, p_delete, insert, distinct, simplify)",
                 "c.xml:5: /evolution/mutation: unexpected element <mutation> (expected run, objective, scenario, "
                 "breeding, bloat, depth, primitives, validation, library, seed_tree)",
                 "c.xml:6: /evolution/run: <run> appears twice",
@@ -167,7 +169,7 @@ TEST(ConfigTest, TheObjectiveBloatAndValidationSettingsAreChecked) {
       "<evolution>\n"
       "  <objective name=\"deliveries\"/>\n"
       "  <bloat parsimony=\"lexicographic\" max_size=\"-1\"/>\n"
-      "  <breeding distinct=\"yes\" p_insert=\"2\"/>\n"
+      "  <breeding distinct=\"yes\" p_insert=\"2\" simplify=\"1\"/>\n"
       "  <validation top=\"3\"/>\n"
       "</evolution>\n";
   bt::Diagnostics out;
@@ -180,6 +182,7 @@ TEST(ConfigTest, TheObjectiveBloatAndValidationSettingsAreChecked) {
                           "c.xml:3: /evolution/bloat: max_size must be an integer in 0..1000000, got \"-1\"",
                           "c.xml:4: /evolution/breeding: p_insert must be a number in [0.000, 1.000], got \"2\"",
                           "c.xml:4: /evolution/breeding: distinct must be true or false, got \"yes\"",
+                          "c.xml:4: /evolution/breeding: simplify must be true or false, got \"1\"",
                       }));
   out.clear();
   EXPECT_FALSE(gp::readConfigText("<evolution><validation top=\"3\"/></evolution>", "c.xml", "", out));
@@ -195,6 +198,7 @@ TEST(ConfigTest, TheObjectiveBloatAndValidationSettingsAreChecked) {
   EXPECT_EQ(c->max_size, 0);
   EXPECT_EQ(c->validation_top, 0);
   EXPECT_FALSE(c->distinct);
+  EXPECT_FALSE(c->simplify);
   EXPECT_EQ(c->p_insert, 0.0);
 }
 

@@ -114,8 +114,9 @@ TEST(ClearlyBetter, NeedsThePairedDifferenceToExceedZStandardErrors) {
   EXPECT_FALSE(gp::clearlyBetter({0.5, 0.5, 2, {}}, {0.5, 0.5, 2, {}}, 3.0));
 }
 
-gp::GpConfig validatingConfig(int generations, int threads) {
+gp::GpConfig validatingConfig(int generations, int threads, bool simplify = false) {
   gp::GpConfig c = gp::thesisConfig();
+  c.simplify = simplify;
   c.generations = generations;
   c.population = 12;
   c.evals = 3;
@@ -303,18 +304,31 @@ TEST(ValidatedRun, ARunMadeBeforeTheNewColumnsResumesWithThemEmpty) {
 
 std::map<std::string, std::string> contents(const fs::path& dir) { return test_support::runFolderContents(dir); }
 
+// With and without simplification of the offspring.
 TEST(ValidatedRun, OneAndTwoThreadsAndAResumeGiveTheSameRun) {
-  const fs::path one = freshDir("vthreads1"), two = freshDir("vthreads2"), resumed = freshDir("vresumed");
-  ASSERT_TRUE(run(one, validatingConfig(6, 1), false).ok);
-  ASSERT_TRUE(run(two, validatingConfig(6, 2), false).ok);
-  ASSERT_TRUE(run(resumed, validatingConfig(6, 2), false, [](const gp::GenerationSummary& s) { return s.generation < 2; }).ok);
-  ASSERT_TRUE(run(resumed, validatingConfig(6, 1), true).ok);
-  const auto a = contents(one);
-  EXPECT_EQ(a.size(), 6u + 3u);
-  EXPECT_EQ(a, contents(two));
-  EXPECT_EQ(a, contents(resumed));
-  // The record survives the resume (the validation_evaluations column above is the same).
-  EXPECT_NE(a.at("state.xml").find("<validated "), std::string::npos);
+  std::map<std::string, std::string> plain;
+  for (const bool simplify : {false, true}) {
+    SCOPED_TRACE(simplify ? "simplify" : "no simplify");
+    const std::string tag = simplify ? "s" : "";
+    const fs::path one = freshDir("vthreads1" + tag), two = freshDir("vthreads2" + tag),
+                   resumed = freshDir("vresumed" + tag);
+    ASSERT_TRUE(run(one, validatingConfig(6, 1, simplify), false).ok);
+    ASSERT_TRUE(run(two, validatingConfig(6, 2, simplify), false).ok);
+    ASSERT_TRUE(run(resumed, validatingConfig(6, 2, simplify), false,
+                    [](const gp::GenerationSummary& s) { return s.generation < 2; })
+                    .ok);
+    ASSERT_TRUE(run(resumed, validatingConfig(6, 1, simplify), true).ok);
+    const auto a = contents(one);
+    EXPECT_EQ(a.size(), 6u + 3u);
+    EXPECT_EQ(a, contents(two));
+    EXPECT_EQ(a, contents(resumed));
+    // The record survives the resume (the validation_evaluations column above is the same).
+    EXPECT_NE(a.at("state.xml").find("<validated "), std::string::npos);
+    const std::string config = test_support::readFile(one / "config.xml");
+    EXPECT_EQ(config.find("simplify=\"true\"") != std::string::npos, simplify) << config;
+    if (simplify) EXPECT_NE(a, plain);  // simplification changed the run
+    else plain = a;
+  }
 }
 
 }  // namespace
