@@ -116,15 +116,16 @@ nodes::RobotInputs randomInputs(bt::Rng& rng) {
   return in;
 }
 
-// Random genomes over every control node and decorator and the thesis terminals (conditions
-// drawing random numbers among them): each simplified genome, built with the same generator
+// Random genomes over every control node, decorator and execution node and the thesis'
+// behaviours (conditions drawing random numbers among them): each simplified genome, built with the same generator
 // seed and fed the same inputs, returns the same status and votes on every tick.
 TEST(Simplify, ASimplifiedGenomeBehavesExactlyAsTheOriginal) {
   gp::PrimitiveSelection selection = gp::thesisConfig().primitives;
   selection.functions = {"ReactiveSequence", "ReactiveFallback", "Sequence", "Fallback", "Inverter",
                          "ForceSuccess", "ForceFailure", "Repeat"};
-  selection.terminals = {"Movcs", "Exploration", "Stop", "Attraction", "Position", "Home", "NeighbourCount",
-                         "FixedProbability", "Porter", "Nest", "LiftingPoint", "Item", "Ifsect", "Ifprob"};
+  selection.terminals = {"Movcs", "Movcv", "Movpv", "Mulas", "Mulav", "Rotav", "Ifsect", "Ifprob", "AlwaysSuccess",
+                         "AlwaysFailure", "Exploration", "Stop", "Attraction", "Position", "Home", "NeighbourCount",
+                         "FixedProbability", "Porter", "Nest", "LiftingPoint", "Item"};
   bt::Diagnostics out;
   const auto set = gp::PrimitiveSet::make(selection, library(), out);
   ASSERT_TRUE(set) << bt::formatAll(out);
