@@ -31,6 +31,7 @@ class Normaliser {
     if (is(e, "SubTreePlus")) e.SetName("SubTree");
     if (is(e, "SubTree")) {
       e.DeleteAttribute("__shared_blackboard");  // written by `swarmbt groot` (SPEC §14)
+      e.DeleteAttribute("__autoremap");          // on SubTreePlus
       e.DeleteAttribute("_autoremap");
     }
     if (is(e, "Repeati")) e.SetName("Repeat");
@@ -149,6 +150,12 @@ std::optional<TreeDocument> readTreeFile(const std::string& path, const Behaviou
 
 std::optional<TreeDocument> readTreeText(std::string_view text, const std::string& file,
                                          const BehaviourLibrary& library, bt::Diagnostics& out) {
+  return readTreeText(text, file, library, out, {});
+}
+
+std::optional<TreeDocument> readTreeText(std::string_view text, const std::string& file,
+                                         const BehaviourLibrary& library, bt::Diagnostics& out,
+                                         const std::function<void(TreeDocument&)>& beforeChecking) {
   TreeDocument doc;
   doc.file_ = file;
   tinyxml2::XMLDocument& dom = *doc.dom_;
@@ -245,6 +252,16 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
   const std::size_t beforeNormalising = out.size();
   for (XMLElement* t : checked) normaliser.element(*t->FirstChildElement());
   if (out.size() != beforeNormalising) return std::nullopt;
+  if (beforeChecking) {
+    std::set<std::string> good;
+    for (XMLElement* t : checked) good.insert(t->Attribute("ID"));
+    beforeChecking(doc);
+    checked.clear();  // the trees left, of those that could be checked
+    for (XMLElement* t = top->FirstChildElement("BehaviorTree"); t; t = t->NextSiblingElement("BehaviorTree"))
+      if (t->Attribute("ID") && good.count(t->Attribute("ID")) && t->FirstChildElement() &&
+          !t->FirstChildElement()->NextSiblingElement())
+        checked.push_back(t);
+  }
 
   for (XMLElement* t : checked) checkElement(*t->FirstChildElement(), library, out, file);
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,7 +50,7 @@ class TreeDocument {
 
  private:
   friend std::optional<TreeDocument> readTreeText(std::string_view, const std::string&, const BehaviourLibrary&,
-                                                  bt::Diagnostics&);
+                                                  bt::Diagnostics&, const std::function<void(TreeDocument&)>&);
   std::string file_;
   std::unique_ptr<tinyxml2::XMLDocument> dom_;
   std::string main_;
@@ -59,6 +60,12 @@ class TreeDocument {
 /// `out` (all of them, not just the first); nullopt when there was any.
 std::optional<TreeDocument> readTreeText(std::string_view text, const std::string& file,
                                          const BehaviourLibrary& library, bt::Diagnostics& out);
+/// The same, calling `beforeChecking` on the document once it is normalised to compact syntax
+/// and before it is checked; it may change the trees (readGrootText turns the SubTree ports of
+/// Groot's view of behaviours back into arguments there).
+std::optional<TreeDocument> readTreeText(std::string_view text, const std::string& file,
+                                         const BehaviourLibrary& library, bt::Diagnostics& out,
+                                         const std::function<void(TreeDocument&)>& beforeChecking);
 /// The same for a file on disk (a missing or unreadable file is one diagnostic).
 std::optional<TreeDocument> readTreeFile(const std::string& path, const BehaviourLibrary& library,
                                          bt::Diagnostics& out);
