@@ -35,7 +35,8 @@ const bool kRegistered = registerCommand(
        addLibraryOption(sub, o->libraries);
        sub.footer("Drops what the Groot forms add (TreeNodesModel, explicit syntax, Repeati, SubTree "
                   "blackboard flags, Groot 1's name attributes and separator comments) and folds the "
-                  "behaviour trees of swarmbt groot --behaviours subtree back into behaviour elements.");
+                  "behaviour trees of swarmbt groot --behaviours subtree back into behaviour elements, "
+                  "their SubTree ports into the arguments.");
        return [o] { return runCompact(*o); };
      }});
 

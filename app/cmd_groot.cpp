@@ -49,7 +49,8 @@ const bool kRegistered = registerCommand(
            ->default_val(1);
        auto* behaviours = sub.add_option("--behaviours", o->behaviours,
                                          "Behaviours as one node each (leaf), as one collapsible subtree "
-                                         "each (subtree), or expanded into primitive nodes (inline)")
+                                         "each with its arguments as SubTree ports (subtree), or "
+                                         "expanded into primitive nodes (inline)")
                               ->check(CLI::IsMember({"leaf", "subtree", "inline"}))
                               ->default_val("leaf");
        sub.add_flag("--palette", o->palette,

@@ -2,7 +2,7 @@
 # trees, write canonical compact XML, expand behaviours. Diagnostics name file, line and path.
 add_library(swarmbt_xml behaviour_library.cpp builder.cpp element_path.cpp expand.cpp tree_document.cpp
             values.cpp writer.cpp xml_errors.cpp controller.cpp
-            groot_export.cpp groot_import.cpp groot_names.cpp)
+            groot_export.cpp groot_import.cpp groot_names.cpp groot_ports.cpp)
 target_link_libraries(swarmbt_xml PUBLIC swarmbt_nodes tinyxml2::tinyxml2)
 swarmbt_public(swarmbt_xml xml behaviour_library.h builder.h controller.h expand.h groot_export.h groot_import.h
                groot_names.h tree_document.h writer.h)

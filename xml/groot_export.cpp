@@ -1,5 +1,6 @@
 #include "xml/groot_export.h"
 
+#include <algorithm>
 #include <cstring>
 #include <map>
 #include <set>
@@ -9,6 +10,7 @@
 #include "nodes/manifest.h"
 #include "xml/element_path.h"
 #include "xml/expand.h"
+#include "xml/groot_ports.h"
 #include "bt/xml_escape.h"
 
 namespace swarmbt::xml {
@@ -20,11 +22,13 @@ std::string pad(int indent) { return std::string(2 * static_cast<std::size_t>(in
 
 std::string argName(std::size_t i) { return "arg" + std::to_string(i); }
 
-/// The one-line text of a port: "d: vector entry written (V!)".
-std::string portDescription(std::string_view symbol, std::string_view description, nodes::ArgType type) {
+/// The one-line text of a port, naming the argument first, since Groot does not list the ports
+/// in argument order (Groot 1 shows inputs before outputs): "arg0: d, vector entry written (V!)".
+std::string portDescription(std::size_t index, std::string_view symbol, std::string_view description,
+                            nodes::ArgType type) {
   const nodes::ArgTypeInfo& info = nodes::info(type);
-  std::string text;
-  if (!symbol.empty()) text += std::string(symbol) + ": ";
+  std::string text = argName(index) + ": ";
+  if (!symbol.empty()) text += std::string(symbol) + ", ";
   text += description.empty() ? std::string(info.meaning) : std::string(description);
   text += " (" + std::string(info.code) + ")";
   return text;
@@ -45,7 +49,7 @@ void writeNodeModel(std::string_view kind, std::string_view id, const std::vecto
     const nodes::ArgTypeInfo& info = nodes::info(p.type);
     const char* tag = info.write ? "output_port" : "input_port";
     out += pad(indent + 1) + "<" + tag + bt::xmlAttribute("name", argName(i)) + bt::xmlAttribute("type", info.groot_type) + ">" +
-           bt::escapeXml(portDescription(p.symbol, p.description, p.type)) + "</" + tag + ">\n";
+           bt::escapeXml(portDescription(i, p.symbol, p.description, p.type)) + "</" + tag + ">\n";
   }
   if (!description.empty()) {
     out += pad(indent + 1) + "<MetadataFields>\n";
@@ -55,17 +59,28 @@ void writeNodeModel(std::string_view kind, std::string_view id, const std::vecto
   out += pad(indent) + "</" + std::string(kind) + ">\n";
 }
 
+/// What the model says of Repeati, the thesis' Repeat(n) (SPEC §2): Groot offers
+/// BehaviorTree.CPP's own Repeat beside it, which is another node.
+constexpr std::string_view kRepeatiNote =
+    "The thesis' Repeat(n) decorator (BehaviorTree.CPP's built-in Repeat, with num_cycles, is another node): ";
+
 void writeSpecModel(const nodes::NodeSpec& spec, int indent, std::string& out) {
   std::vector<PortModel> ports;
   for (const nodes::ArgSpec& a : spec.args) ports.push_back({std::string(a.symbol), std::string(a.description), a.type});
-  writeNodeModel(nodes::toString(spec.kind), spec.groot_name, ports, spec.description, indent, out);
+  const std::string description =
+      spec.groot_name == std::string_view("Repeati") ? std::string(kRepeatiNote) + std::string(spec.description)
+                                                     : std::string(spec.description);
+  writeNodeModel(nodes::toString(spec.kind), spec.groot_name, ports, description, indent, out);
 }
 
-void writeBehaviourModel(const Behaviour& b, int indent, std::string& out) {
+/// A behaviour as a node of its kind, or (`treeId`) as the tree of the subtree view whose ports
+/// are its parameters.
+void writeBehaviourModel(const Behaviour& b, int indent, std::string& out, const std::string* treeId = nullptr) {
   std::vector<PortModel> ports;
   for (std::size_t i = 0; i < b.params.size(); ++i)
     ports.push_back({"", i < b.param_descriptions.size() ? b.param_descriptions[i] : std::string(), b.params[i]});
-  writeNodeModel(nodes::toString(b.kind), b.name, ports, b.description, indent, out);
+  writeNodeModel(treeId ? "SubTree" : nodes::toString(b.kind), treeId ? *treeId : b.name, ports, b.description,
+                 indent, out);
 }
 
 /// Index of a spec in the manifest.
@@ -160,7 +175,7 @@ class GrootWriter {
     // The behaviours' trees (subtree view); writing one may add the behaviours it uses.
     for (std::size_t i = 0; i < generated_.size(); ++i) {
       const std::string id = generated_[i].id;
-      const BehaviourCall call = generated_[i].call;
+      const BehaviourCall call = generated_[i].call;  // ported: the arguments are {arg0}, ...
       out += pad(1) + "<BehaviorTree" + bt::xmlAttribute("ID", id) + ">\n";
       element(*call.behaviour->body, &call.args, 2, out);
       out += pad(1) + "</BehaviorTree>\n";
@@ -170,25 +185,51 @@ class GrootWriter {
       if (usedSpecs_[i]) writeSpecModel(nodes::manifest()[i], 2, out);
     for (const Behaviour& b : library_.all())
       if (usedBehaviours_.count(&b)) writeBehaviourModel(b, 2, out);
+    // Every tree a <SubTree> references: a behaviour's ported tree with its parameters as ports,
+    // any other without ports. Groot 1 makes the model of an undeclared SubTree from the
+    // attributes it finds on it, and so would show __shared_blackboard as a port to edit
+    // (XML_utilities.cpp, ReadTreeNodesModel); it shows the ports of a declared one only.
+    for (const auto& [id, ported] : subtreeIds_) {
+      if (ported)
+        writeBehaviourModel(*ported, 2, out, &id);
+      else
+        out += pad(2) + "<SubTree" + bt::xmlAttribute("ID", id) + "/>\n";
+    }
     out += pad(1) + "</TreeNodesModel>\n";
     out += "</root>\n";
   }
 
-  /// The ID of the tree that shows a behaviour call, generated on first use.
-  const std::string& generatedId(const BehaviourCall& call) {
-    const std::string base = behaviourTreeId(call);
-    if (auto it = generatedByBase_.find(base); it != generatedByBase_.end()) return generated_[it->second].id;
+  /// The ID of the tree that shows a behaviour call, generated on first use: the behaviour's
+  /// ported tree (one for all its calls), or the call's own (behaviourTreeId).
+  std::string generatedId(const BehaviourCall& call, bool ported) {
+    const std::string base = ported ? call.behaviour->name : behaviourTreeId(call);
+    const std::string key = (ported ? "ported " : "call ") + base;
+    if (auto it = generatedByKey_.find(key); it != generatedByKey_.end()) return generated_[it->second].id;
     std::string id = base;
     for (int n = 2; taken_.count(id); ++n) id = base + "__" + std::to_string(n);
     taken_.insert(id);
-    generatedByBase_[base] = generated_.size();
-    generated_.push_back({id, call});
-    return generated_.back().id;
+    generatedByKey_[key] = generated_.size();
+    generated_.push_back({id, ported ? BehaviourCall{call.behaviour, portReferences(*call.behaviour)} : call});
+    return id;
   }
 
-  std::string sharedBlackboard() const {
-    return options_.version == GrootVersion::Groot1 ? bt::xmlAttribute("__shared_blackboard", "true")
-                                                    : bt::xmlAttribute("_autoremap", "true");
+  /// A use of a tree: <SubTree ID=... __shared_blackboard="true"/> (Groot 1) or _autoremap
+  /// (Groot 2); a behaviour's ported tree takes its arguments as ports, in Groot 1 through
+  /// BehaviorTree.CPP 3.8's <SubTreePlus ... __autoremap="true"/> (SubTree cannot set a port to
+  /// a literal there). `ported` is null for any other tree.
+  void subtreeUse(const std::string& id, const char* label, const Behaviour* ported,
+                  const std::vector<std::string>& args, int indent, std::string& out) {
+    if (std::find_if(subtreeIds_.begin(), subtreeIds_.end(), [&](const auto& s) { return s.first == id; }) ==
+        subtreeIds_.end())
+      subtreeIds_.emplace_back(id, ported);
+    const bool groot1 = options_.version == GrootVersion::Groot1;
+    out += pad(indent) + (groot1 && ported ? "<SubTreePlus" : "<SubTree") + bt::xmlAttribute("ID", id);
+    if (label) out += bt::xmlAttribute("name", label);
+    for (std::size_t i = 0; ported && i < args.size(); ++i) out += bt::xmlAttribute(argName(i), args[i]);
+    out += !groot1 ? bt::xmlAttribute("_autoremap", "true")
+           : ported ? bt::xmlAttribute("__autoremap", "true")
+                    : bt::xmlAttribute("__shared_blackboard", "true");
+    out += "/>\n";
   }
 
   /// Writes one element and its children; `args` substitutes "$argN" inside behaviour bodies.
@@ -197,9 +238,7 @@ class GrootWriter {
     const std::string name = e.Name();
     const char* label = e.Attribute("name");
     if (name == "SubTree") {
-      out += pad(indent) + "<SubTree" + bt::xmlAttribute("ID", e.Attribute("ID") ? e.Attribute("ID") : "");
-      if (label) out += bt::xmlAttribute("name", label);
-      out += sharedBlackboard() + "/>\n";
+      subtreeUse(e.Attribute("ID") ? e.Attribute("ID") : "", label, nullptr, {}, indent, out);
       return;
     }
 
@@ -223,9 +262,8 @@ class GrootWriter {
           const char* v = e.Attribute(argName(i).c_str());
           call.args.push_back(canonicalArgText(v ? value(v) : "", &b->params[i]));
         }
-        out += pad(indent) + "<SubTree" + bt::xmlAttribute("ID", generatedId(call));
-        if (label) out += bt::xmlAttribute("name", label);
-        out += sharedBlackboard() + "/>\n";
+        const bool ported = hasPortedTree(*b, library_);
+        subtreeUse(generatedId(call, ported), label, ported ? b : nullptr, call.args, indent, out);
         return;
       }
       usedBehaviours_.insert(b);
@@ -278,8 +316,10 @@ class GrootWriter {
   std::vector<bool> usedSpecs_;
   std::set<const Behaviour*> usedBehaviours_;
   std::vector<Generated> generated_;
-  std::map<std::string, std::size_t> generatedByBase_;
+  std::map<std::string, std::size_t> generatedByKey_;
   std::set<std::string> taken_;
+  /// Trees referenced by <SubTree>, in order of first use, with the behaviour of a ported one.
+  std::vector<std::pair<std::string, const Behaviour*>> subtreeIds_;
 };
 
 }  // namespace
@@ -298,6 +338,8 @@ std::string writeGrootPalette(const BehaviourLibrary& library, GrootVersion vers
   std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out += std::string("<!-- swarmbt node palette for Groot ") + (groot2 ? "2" : "1") +
          ": every custom node of the node library and every behaviour of the behaviour library.\n"
+         "     The thesis' Repeat(n) decorator is Repeati (arg0 = n). Groot also lists BehaviorTree.CPP's\n"
+         "     built-in Repeat (port num_cycles), a different node in BehaviorTree.CPP: use Repeati.\n"
          "     Generated from the node manifest by the build target groot_templates: do not edit. -->\n";
   out += groot2 ? "<root BTCPP_format=\"4\">\n" : "<root>\n";
   out += pad(1) + "<TreeNodesModel>\n";

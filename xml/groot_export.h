@@ -21,10 +21,12 @@ struct GrootOptions {
 /// - Groot 2: <root BTCPP_format="4" main_tree_to_execute=...>, compact syntax, Repeat as
 ///   Repeati, <SubTree ... _autoremap="true"/>;
 /// both ending in a <TreeNodesModel> that declares each custom node the file uses once, every
-/// argument as an input_port or output_port with its type and a one-line description.
-/// Behaviours are one node each (Leaf), one generated <BehaviorTree ID=behaviourTreeId(...)>
-/// each (Subtree; nested behaviours too), or expanded (Inline: the output shows
-/// expandDocument(document)). name attributes, comments and the XML declaration are kept, and
+/// argument as an input_port or output_port with its type and a one-line description that
+/// starts with the argument ("arg0: d, vector entry written (V!)"), and each tree a SubTree uses.
+/// Behaviours are one node each (Leaf); one generated <BehaviorTree ID="Porter"> per behaviour
+/// with its parameters as SubTree ports (Subtree; nested behaviours too; see groot_ports.h), or
+/// one per call, <BehaviorTree ID=behaviourTreeId(...)>, for a behaviour no port can feed; or
+/// expanded (Inline: the output shows expandDocument(document)). name attributes, comments and the XML declaration are kept, and
 /// the first comment records what `swarmbt compact` needs to give back the source exactly.
 /// nullopt, with diagnostics appended to `out`, when the subtree view cannot be written
 /// without ambiguity (a tree of the input already shows a behaviour under its generated ID).

@@ -6,6 +6,7 @@
 
 #include "bt/file_io.h"
 #include "xml/groot_names.h"
+#include "xml/groot_ports.h"
 
 namespace swarmbt::xml {
 namespace {
@@ -85,22 +86,37 @@ void foldBehaviourTrees(TreeDocument& doc, const BehaviourLibrary& library) {
   }
 }
 
+/// The header comment of a `swarmbt groot` file, if it has one.
+std::pair<tinyxml2::XMLNode*, std::optional<GrootHeader>> findHeader(tinyxml2::XMLDocument& dom) {
+  for (tinyxml2::XMLNode* n = dom.FirstChild(); n && n != dom.RootElement(); n = n->NextSibling())
+    if (const tinyxml2::XMLComment* c = n->ToComment())
+      if (auto h = parseGrootHeader(c->Value())) return {n, h};
+  return {nullptr, std::nullopt};
+}
+
 }  // namespace
 
 std::optional<TreeDocument> readGrootText(std::string_view text, const std::string& file,
                                           const BehaviourLibrary& library, bt::Diagnostics& out) {
-  auto doc = readTreeText(text, file, library, out);
+  // Before checking: the SubTree ports of the subtree view are no arguments swarmbt knows.
+  auto beforeChecking = [&](TreeDocument& d) {
+    const std::optional<GrootHeader> header = findHeader(d.dom()).second;
+    // Groot 1 names every node it saves after its ID; a file still carrying the header comes
+    // straight from `swarmbt groot`, which keeps the names of the source as they were.
+    if (!header)
+      for (XMLElement* ref : allSubTrees(d))
+        if (const char* label = ref->Attribute("name"); label && ref->Attribute("ID") &&
+                                                        std::strcmp(label, ref->Attribute("ID")) == 0)
+          ref->DeleteAttribute("name");
+    if (!header || header->behaviours == BehaviourView::Subtree) foldPortedBehaviourTrees(d, library);
+  };
+  auto doc = readTreeText(text, file, library, out, beforeChecking);
   if (!doc) return std::nullopt;
   tinyxml2::XMLDocument& dom = doc->dom();
   XMLElement* root = doc->rootElement();
 
-  std::optional<GrootHeader> header;
-  for (tinyxml2::XMLNode* n = dom.FirstChild(); n && n != root; n = n->NextSibling())
-    if (const tinyxml2::XMLComment* c = n->ToComment())
-      if ((header = parseGrootHeader(c->Value()))) {
-        dom.DeleteChild(n);
-        break;
-      }
+  const auto [headerComment, header] = findHeader(dom);
+  if (headerComment) dom.DeleteChild(headerComment);
   removeSeparators(dom);
   removeSeparators(*root);
   unescapeComments(dom);
@@ -111,13 +127,7 @@ std::optional<TreeDocument> readGrootText(std::string_view text, const std::stri
     else
       root->DeleteAttribute("BTCPP_format");
   }
-  // Groot 1 names every node it saves after its ID; a file still carrying the header comes
-  // straight from `swarmbt groot`, which keeps the names of the source as they were.
-  if (!header)
-    for (XMLElement* ref : allSubTrees(*doc))
-      if (const char* label = ref->Attribute("name"); label && ref->Attribute("ID") &&
-                                                      std::strcmp(label, ref->Attribute("ID")) == 0)
-        ref->DeleteAttribute("name");
+  // Trees written with the arguments in their IDs (behaviourTreeId).
   if (!header || header->behaviours == BehaviourView::Subtree) foldBehaviourTrees(*doc, library);
   return doc;
 }

@@ -104,6 +104,7 @@ inline std::string expectedKind(std::string_view id) {
 inline void checkModelEntry(const tinyxml2::XMLElement& entry, const std::string& context) {
   const char* id = entry.Attribute("ID");
   ASSERT_NE(id, nullptr) << context;
+  if (std::strcmp(entry.Name(), "SubTree") == 0) return;  // checked against its uses by checkGrootFile
   EXPECT_EQ(entry.Name(), expectedKind(id)) << context << ": " << id;
   const auto expected = expectedPorts(id);
   std::size_t i = 0;
@@ -116,6 +117,9 @@ inline void checkModelEntry(const tinyxml2::XMLElement& entry, const std::string
     const char* text = p->GetText();
     EXPECT_TRUE(text && *text && !std::strchr(text, '\n')) << context << ": " << id << " port " << i
                                                            << " needs a one-line description";
+    // Groot does not list ports in argument order: the description says which argument it is.
+    EXPECT_EQ(std::string(text ? text : "").rfind("arg" + std::to_string(i) + ": ", 0), 0u)
+        << context << ": " << id << " port " << i << ": " << (text ? text : "");
     ++i;
   }
   EXPECT_EQ(i, expected.size()) << context << ": " << id;
@@ -135,13 +139,31 @@ inline void checkGrootFile(const std::string& text, xml::GrootVersion version, c
   else
     EXPECT_EQ(root->Attribute("BTCPP_format"), nullptr) << context;
 
-  std::set<std::string> used;
+  std::set<std::string> used, usedSubtrees, declaredSubtrees;
+  std::map<std::string, std::set<std::string>> subtreePorts;  // the argN attributes of each use
   std::function<void(const tinyxml2::XMLElement&)> walk = [&](const tinyxml2::XMLElement& e) {
     const std::string name = e.Name();
     const bool explicitTag = name == "Action" || name == "Condition" || name == "Decorator" || name == "Control";
-    if (name == "SubTree") {
-      EXPECT_STREQ(e.Attribute(version == xml::GrootVersion::Groot1 ? "__shared_blackboard" : "_autoremap"), "true")
-          << context;
+    if (name == "SubTree" || name == "SubTreePlus") {
+      const char* id = e.Attribute("ID");
+      ASSERT_TRUE(id) << context;
+      std::set<std::string> ports;
+      for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next())
+        if (std::strncmp(a->Name(), "arg", 3) == 0) ports.insert(a->Name());
+      if (usedSubtrees.insert(id).second)
+        subtreePorts[id] = ports;
+      else
+        EXPECT_EQ(subtreePorts[id], ports) << context << ": uses of " << id << " with other ports";
+      // Groot 1: SubTreePlus for a tree with ports (BehaviorTree.CPP 3.8 remapping), SubTree otherwise.
+      const char* shared = version == xml::GrootVersion::Groot2 ? "_autoremap"
+                           : name == "SubTreePlus"              ? "__autoremap"
+                                                                : "__shared_blackboard";
+      EXPECT_STREQ(e.Attribute(shared), "true") << context << ": <" << name << " ID=\"" << id << "\">";
+      if (name == "SubTreePlus") {
+        EXPECT_EQ(version, xml::GrootVersion::Groot1) << context;
+      } else if (version == xml::GrootVersion::Groot1) {
+        EXPECT_TRUE(ports.empty()) << context << ": ports on <SubTree ID=\"" << id << "\"> in a Groot 1 file";
+      }
     } else if (version == xml::GrootVersion::Groot1) {
       if (explicitTag) {
         ASSERT_TRUE(e.Attribute("ID")) << context;
@@ -177,7 +199,23 @@ inline void checkGrootFile(const std::string& text, xml::GrootVersion version, c
       ++models;
       for (const tinyxml2::XMLElement* m = e->FirstChildElement(); m; m = m->NextSiblingElement()) {
         checkModelEntry(*m, context);
-        if (m->Attribute("ID")) ++declared[m->Attribute("ID")];
+        if (std::strcmp(m->Name(), "SubTree") == 0) {
+          const std::string id = m->Attribute("ID") ? m->Attribute("ID") : "";
+          EXPECT_TRUE(declaredSubtrees.insert(id).second) << context << ": SubTree " << id << " declared twice";
+          // Its ports are the ones its uses set, input ports that say which argument they are.
+          std::set<std::string> ports;
+          for (const tinyxml2::XMLElement* p = m->FirstChildElement(); p; p = p->NextSiblingElement()) {
+            if (std::strcmp(p->Name(), "MetadataFields") == 0) continue;
+            EXPECT_STREQ(p->Name(), "input_port") << context << ": SubTree " << id;
+            const std::string port = p->Attribute("name") ? p->Attribute("name") : "";
+            ports.insert(port);
+            const char* text = p->GetText();
+            EXPECT_EQ(std::string(text ? text : "").rfind(port + ": ", 0), 0u) << context << ": SubTree " << id;
+          }
+          EXPECT_EQ(ports, subtreePorts[id]) << context << ": SubTree " << id;
+        } else if (m->Attribute("ID")) {
+          ++declared[m->Attribute("ID")];
+        }
       }
     } else {
       ADD_FAILURE() << context << ": unexpected <" << e->Name() << "> in <root>";
@@ -189,6 +227,8 @@ inline void checkGrootFile(const std::string& text, xml::GrootVersion version, c
     EXPECT_TRUE(used.count(id)) << context << ": " << id << " declared but not used";
   }
   for (const std::string& id : used) EXPECT_TRUE(declared.count(id)) << context << ": " << id << " used but not declared";
+  // Every referenced tree is declared, so that Groot 1 shows no __shared_blackboard port on it.
+  EXPECT_EQ(declaredSubtrees, usedSubtrees) << context;
 }
 
 }  // namespace swarmbt::testing

@@ -106,10 +106,10 @@ TEST(GrootExport, RepeatIsWrittenRepeatiAndComesBack) {
   EXPECT_NE(g2.find("<Repeati name=\"thrice\" arg0=\"3\">"), std::string::npos) << g2;
   const std::string model =
       "    <Decorator ID=\"Repeati\">\n"
-      "      <input_port name=\"arg0\" type=\"int\">n: number of child successes (n100)</input_port>\n";
+      "      <input_port name=\"arg0\" type=\"int\">arg0: n, number of child successes (n100)</input_port>\n";
   EXPECT_NE(g1.find(model), std::string::npos) << g1;
   EXPECT_NE(g2.find(model), std::string::npos) << g2;
-  EXPECT_EQ(g1.find("num_cycles"), std::string::npos);
+  EXPECT_EQ(g1.find("num_cycles="), std::string::npos);  // the model of Repeati names it, as another node's
   const std::string expected =
       "<root main_tree_to_execute=\"T\">\n"
       "  <BehaviorTree ID=\"T\">\n"
@@ -134,16 +134,37 @@ TEST(GrootExport, ModelOfAPrimitiveNode) {
             "  </BehaviorTree>\n"
             "  <TreeNodesModel>\n"
             "    <Action ID=\"Rotav\">\n"
-            "      <output_port name=\"arg0\" type=\"Vector\">d: vector entry written (V!)</output_port>\n"
-            "      <input_port name=\"arg1\" type=\"Vector\">s1: vector entry read (V)</input_port>\n"
-            "      <input_port name=\"arg2\" type=\"int\">i: rotation pi*i/128 (angle8)</input_port>\n"
-            "      <input_port name=\"arg3\" type=\"Vector\">s2: vector entry read (V)</input_port>\n"
+            "      <output_port name=\"arg0\" type=\"Vector\">arg0: d, vector entry written (V!)</output_port>\n"
+            "      <input_port name=\"arg1\" type=\"Vector\">arg1: s1, vector entry read (V)</input_port>\n"
+            "      <input_port name=\"arg2\" type=\"int\">arg2: i, rotation pi*i/128 (angle8)</input_port>\n"
+            "      <input_port name=\"arg3\" type=\"Vector\">arg3: s2, vector entry read (V)</input_port>\n"
             "      <MetadataFields>\n"
             "        <Metadata description=\"d &lt;- s1 + R(s2, pi*i/128)\"/>\n"
             "      </MetadataFields>\n"
             "    </Action>\n"
             "  </TreeNodesModel>\n"
             "</root>\n");
+}
+
+TEST(GrootExport, EveryReferencedTreeIsDeclared) {
+  // Groot 1 builds the model of an undeclared SubTree from its attributes, which would make
+  // __shared_blackboard a port to edit; a declared model has only the ports it declares.
+  const std::string tree =
+      "<root main_tree_to_execute=\"A\"><BehaviorTree ID=\"A\"><ReactiveSequence><SubTree ID=\"B\"/><SubTree ID=\"B\"/>"
+      "<Home/></ReactiveSequence></BehaviorTree><BehaviorTree ID=\"B\"><Stop/></BehaviorTree></root>";
+  for (const xml::GrootOptions& mode : allGrootModes()) {
+    if (mode.behaviours == BehaviourView::Inline) continue;  // inline has no SubTree left
+    const std::string out = grootText(tree, mode);
+    const std::string model = out.substr(out.find("<TreeNodesModel>"));
+    EXPECT_NE(model.find("    <SubTree ID=\"B\"/>\n"), std::string::npos) << modeName(mode) << out;
+    EXPECT_EQ(model.find("__shared_blackboard"), std::string::npos) << modeName(mode);
+    EXPECT_EQ(model.find("<SubTree ID=\"B\"/>"), model.rfind("<SubTree ID=\"B\"/>")) << "declared once";
+    // A behaviour's tree, with its description (and its parameters as ports: none here).
+    if (mode.behaviours == BehaviourView::Subtree)
+      EXPECT_NE(model.find("    <SubTree ID=\"Home\">\n      <MetadataFields>\n"), std::string::npos) << modeName(mode) << out;
+    else
+      EXPECT_EQ(model.find("<SubTree ID=\"Home\""), std::string::npos) << modeName(mode);
+  }
 }
 
 TEST(GrootExport, BuiltinNodesAreNotDeclared) {
@@ -236,9 +257,87 @@ TEST(GrootSubtreeView, TakenIdsGetASuffix) {
   const std::string g = grootText(tree, {GrootVersion::Groot2, BehaviourView::Subtree}, "taken_id.xml");
   EXPECT_NE(g.find("<SubTree ID=\"Exploration__2\" _autoremap=\"true\"/>"), std::string::npos) << g;
   EXPECT_NE(g.find("<BehaviorTree ID=\"Exploration__2\">"), std::string::npos);
-  EXPECT_NE(g.find("<SubTree ID=\"Attraction_1_000__2\" _autoremap=\"true\"/>"), std::string::npos);
-  EXPECT_NE(g.find("<BehaviorTree ID=\"Attraction_m1_000\">"), std::string::npos);
+  EXPECT_NE(g.find("<SubTree ID=\"Attraction__2\" arg0=\"1.000\" _autoremap=\"true\"/>"), std::string::npos);
+  EXPECT_NE(g.find("<SubTree ID=\"Attraction__2\" arg0=\"-1.000\" _autoremap=\"true\"/>"), std::string::npos);
+  EXPECT_NE(g.find("<BehaviorTree ID=\"Attraction__2\">"), std::string::npos);
+  EXPECT_NE(g.find("<SubTree ID=\"Attraction\" _autoremap=\"true\"/>"), std::string::npos);  // the user's tree
   EXPECT_EQ(compactText(g), fmtText(tree, "taken_id.xml"));
+  const std::string g1 = grootText(tree, {GrootVersion::Groot1, BehaviourView::Subtree}, "taken_id.xml");
+  EXPECT_NE(g1.find("<SubTreePlus ID=\"Attraction__2\" arg0=\"1.000\" __autoremap=\"true\"/>"), std::string::npos)
+      << g1;
+  EXPECT_NE(g1.find("<SubTree ID=\"Attraction\" __shared_blackboard=\"true\"/>"), std::string::npos);
+  EXPECT_EQ(compactText(g1), fmtText(tree, "taken_id.xml"));
+}
+
+TEST(GrootSubtreeView, OneTreePerBehaviourWithItsParametersAsPorts) {
+  const std::string g = readData("sample.groot1.subtree.xml");
+  // Each use passes its arguments; the tree reads them from its ports, and passes them on.
+  EXPECT_NE(g.find("<SubTreePlus ID=\"Porter\" arg0=\"1.000\" __autoremap=\"true\"/>"), std::string::npos) << g;
+  EXPECT_NE(g.find("<SubTreePlus ID=\"Attraction\" name=\"towards &amp; with\" arg0=\"2.500\" __autoremap=\"true\"/>"),
+            std::string::npos);
+  EXPECT_NE(g.find("<SubTreePlus ID=\"Attraction\" arg0=\"-1.250\" __autoremap=\"true\"/>"), std::string::npos);
+  EXPECT_NE(g.find("<SubTreePlus ID=\"FixedProbability\" arg0=\"{arg0}\" __autoremap=\"true\"/>"), std::string::npos);
+  EXPECT_NE(g.find("<Condition ID=\"Ifprob\" arg0=\"{szero}\" arg1=\"-0.250\" arg2=\"{arg0}\"/>"), std::string::npos);
+  EXPECT_NE(g.find("<SubTree ID=\"Search\" name=\"search\" __shared_blackboard=\"true\"/>"), std::string::npos);
+  for (const char* id : {"Porter", "Attraction", "FixedProbability", "NeighbourCount", "Avoidance"}) {
+    const std::string tree = std::string("<BehaviorTree ID=\"") + id + "\">";
+    EXPECT_NE(g.find(tree), std::string::npos) << id;
+    EXPECT_EQ(g.find(tree), g.rfind(tree)) << id << ": one tree per behaviour";
+  }
+  EXPECT_EQ(g.find("Attraction_"), std::string::npos);
+  // The model declares each tree with its parameters as ports, and no __shared_blackboard.
+  const std::string model = g.substr(g.find("<TreeNodesModel>"));
+  EXPECT_NE(model.find("    <SubTree ID=\"Porter\">\n"
+                       "      <input_port name=\"arg0\" type=\"double\">arg0: b of FixedProbability (fx53)</input_port>\n"),
+            std::string::npos)
+      << model;
+  EXPECT_NE(model.find("    <SubTree ID=\"Search\"/>\n"), std::string::npos);
+  EXPECT_NE(model.find("    <SubTree ID=\"Avoidance\">\n      <MetadataFields>"), std::string::npos);
+  EXPECT_EQ(model.find("__shared_blackboard"), std::string::npos);
+  // Groot 2: the same trees, with SubTree's own remapping.
+  const std::string g2 = readData("sample.groot2.subtree.xml");
+  EXPECT_NE(g2.find("<SubTree ID=\"Porter\" arg0=\"1.000\" _autoremap=\"true\"/>"), std::string::npos) << g2;
+  EXPECT_NE(g2.find("<SubTree ID=\"FixedProbability\" arg0=\"{arg0}\" _autoremap=\"true\"/>"), std::string::npos);
+  EXPECT_EQ(g2.find("SubTreePlus"), std::string::npos);
+}
+
+TEST(GrootSubtreeView, AnArgumentEditedAsASubTreePortComesBack) {
+  const std::string sample = readData("sample.xml");
+  std::string edited = sample;
+  const std::string porter = "<Porter arg0=\"1.000\"/>";
+  ASSERT_NE(edited.find(porter), std::string::npos);
+  edited.replace(edited.find(porter), porter.size(), "<Porter arg0=\"1.500\"/>");
+  const std::string expected = fmtText(edited, "sample.xml");
+  const std::string use = "<SubTreePlus ID=\"Porter\" arg0=\"1.000\" __autoremap=\"true\"/>";
+  // In Groot 1's port field, kept as SubTreePlus, or as Groot 1 saves it: a SubTree with the
+  // model's ports only (Groot issue #90), and the value as typed.
+  for (const char* now : {"<SubTreePlus ID=\"Porter\" arg0=\"1.500\" __autoremap=\"true\"/>", "<SubTree ID=\"Porter\" arg0=\"1.5\"/>"}) {
+    std::string g = readData("sample.groot1.subtree.xml");
+    ASSERT_NE(g.find(use), std::string::npos);
+    g.replace(g.find(use), use.size(), now);
+    EXPECT_EQ(compactText(g), expected) << now;
+  }
+  // A whole file as Groot 1 saves it, with two ports edited.
+  EXPECT_EQ(compactText(readData("saved_by_groot1.ports.xml"), "saved_by_groot1.ports.xml"),
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+            "<root main_tree_to_execute=\"MainTree\">\n"
+            "  <BehaviorTree ID=\"MainTree\">\n"
+            "    <ReactiveSequence>\n"
+            "      <Porter arg0=\"0.500\"/>\n"
+            "      <Repeat arg0=\"2\">\n"
+            "        <Attraction name=\"towards\" arg0=\"-1.000\"/>\n"
+            "      </Repeat>\n"
+            "      <Attraction arg0=\"2.500\"/>\n"
+            "    </ReactiveSequence>\n"
+            "  </BehaviorTree>\n"
+            "</root>\n");
+  // A value a behaviour cannot take is reported as in a compact file.
+  std::string bad = readData("sample.groot1.subtree.xml");
+  bad.replace(bad.find(use), use.size(), "<SubTree ID=\"Porter\" arg0=\"{sscr}\"/>");
+  bt::Diagnostics d;
+  EXPECT_FALSE(xml::readGrootText(bad, "bad.xml", shippedLibrary(), d));
+  EXPECT_NE(bt::formatAll(d).find("bad.xml:"), std::string::npos) << bt::formatAll(d);
+  EXPECT_NE(bt::formatAll(d).find("/Porter: arg0"), std::string::npos) << bt::formatAll(d);
 }
 
 TEST(GrootSubtreeView, ATreeThatLooksGeneratedIsRefused) {
@@ -257,18 +356,30 @@ TEST(GrootSubtreeView, ATreeThatLooksGeneratedIsRefused) {
 }
 
 TEST(GrootSubtreeView, EditedBehaviourTreesStayTrees) {
-  // A user changed the body of a behaviour's tree in Groot: it is no longer the behaviour.
+  // A user changed the body of a behaviour's tree in Groot: it is no longer the behaviour. Its
+  // one set of arguments goes into its body, as swarmbt trees have no ports.
   std::string g = readData("sample.groot2.subtree.xml");
-  const std::string from = "<Ifprob arg0=\"{szero}\" arg1=\"-0.250\" arg2=\"1.000\"/>";
+  const std::string from = "<Ifprob arg0=\"{szero}\" arg1=\"-0.250\" arg2=\"{arg0}\"/>";
   const std::size_t at = g.find(from);
   ASSERT_NE(at, std::string::npos);
-  g.replace(at, from.size(), "<Ifprob arg0=\"{szero}\" arg1=\"-0.250\" arg2=\"2.000\"/>");
+  g.replace(at, from.size(), "<Ifprob arg0=\"{szero}\" arg1=\"-0.500\" arg2=\"{arg0}\"/>");
   const std::string back = compactText(g);
-  EXPECT_NE(back.find("<BehaviorTree ID=\"FixedProbability_1_000\">"), std::string::npos) << back;
-  EXPECT_NE(back.find("<BehaviorTree ID=\"Porter_1_000\">"), std::string::npos) << back;  // uses the edited tree
-  EXPECT_NE(back.find("<SubTree ID=\"Porter_1_000\"/>"), std::string::npos) << back;
+  EXPECT_NE(back.find("<BehaviorTree ID=\"FixedProbability\">\n    <Ifprob arg0=\"{szero}\" arg1=\"-0.500\" arg2=\"1.000\"/>"),
+            std::string::npos)
+      << back;
+  EXPECT_NE(back.find("<BehaviorTree ID=\"Porter\">"), std::string::npos) << back;  // uses the edited tree
+  EXPECT_NE(back.find("<SubTree ID=\"Porter\"/>"), std::string::npos) << back;
+  EXPECT_NE(back.find("<SubTree ID=\"FixedProbability\"/>"), std::string::npos) << back;
   EXPECT_NE(back.find("<Attraction arg0=\"-1.250\"/>"), std::string::npos) << back;  // the others fold
-  EXPECT_EQ(back.find("Attraction_m1_250"), std::string::npos) << back;
+  EXPECT_EQ(back.find("{arg0}"), std::string::npos) << back;
+  // Used with two sets of arguments, it cannot stay a tree: compact says why.
+  std::string twice = readData("sample.groot2.subtree.xml");
+  const std::string body = "<Mulav arg0=\"{vscr}\" arg1=\"{vzero}\" arg2=\"{arg0}\" arg3=\"{vattr}\"/>";
+  ASSERT_NE(twice.find(body), std::string::npos);
+  twice.replace(twice.find(body), body.size(), "<Mulav arg0=\"{vscr}\" arg1=\"{vzero}\" arg2=\"{arg0}\" arg3=\"{vlift}\"/>");
+  bt::Diagnostics d;
+  EXPECT_FALSE(xml::readGrootText(twice, "twice.xml", shippedLibrary(), d));
+  EXPECT_NE(bt::formatAll(d).find("{arg0}"), std::string::npos) << bt::formatAll(d);
 }
 
 TEST(GrootImport, FileSavedByGroot1) {

@@ -60,39 +60,39 @@
   </BehaviorTree>
   <TreeNodesModel>
     <Decorator ID="Repeati">
-      <input_port name="arg0" type="int">n: number of child successes (n100)</input_port>
+      <input_port name="arg0" type="int">arg0: n, number of child successes (n100)</input_port>
       <MetadataFields>
-        <Metadata description="RUNNING until the child has succeeded n times (Algorithm 8)"/>
+        <Metadata description="The thesis' Repeat(n) decorator (BehaviorTree.CPP's built-in Repeat, with num_cycles, is another node): RUNNING until the child has succeeded n times (Algorithm 8)"/>
       </MetadataFields>
     </Decorator>
     <Action ID="Movcv">
-      <output_port name="arg0" type="Vector">d: vector entry written (V!)</output_port>
-      <input_port name="arg1" type="int">i: direction pi*i/128 (angle8)</input_port>
+      <output_port name="arg0" type="Vector">arg0: d, vector entry written (V!)</output_port>
+      <input_port name="arg1" type="int">arg1: i, direction pi*i/128 (angle8)</input_port>
       <MetadataFields>
         <Metadata description="d &lt;- (1, pi*i/128)"/>
       </MetadataFields>
     </Action>
     <Action ID="Mulav">
-      <output_port name="arg0" type="Vector">d: vector entry written (V!)</output_port>
-      <input_port name="arg1" type="Vector">s1: vector entry read (V)</input_port>
-      <input_port name="arg2" type="double">f: real factor (f32)</input_port>
-      <input_port name="arg3" type="Vector">s2: vector entry read (V)</input_port>
+      <output_port name="arg0" type="Vector">arg0: d, vector entry written (V!)</output_port>
+      <input_port name="arg1" type="Vector">arg1: s1, vector entry read (V)</input_port>
+      <input_port name="arg2" type="double">arg2: f, real factor (f32)</input_port>
+      <input_port name="arg3" type="Vector">arg3: s2, vector entry read (V)</input_port>
       <MetadataFields>
         <Metadata description="d &lt;- s1 + f*s2 (vectors)"/>
       </MetadataFields>
     </Action>
     <Condition ID="Ifprob">
-      <input_port name="arg0" type="double">s1: scalar entry read (S)</input_port>
-      <input_port name="arg1" type="double">k: steepness (fx53)</input_port>
-      <input_port name="arg2" type="double">l: centre (fx53)</input_port>
+      <input_port name="arg0" type="double">arg0: s1, scalar entry read (S)</input_port>
+      <input_port name="arg1" type="double">arg1: k, steepness (fx53)</input_port>
+      <input_port name="arg2" type="double">arg2: l, centre (fx53)</input_port>
       <MetadataFields>
         <Metadata description="SUCCESS with probability 1/(1+exp(k*(l-s1)))"/>
       </MetadataFields>
     </Condition>
     <Condition ID="Ifsect">
-      <input_port name="arg0" type="Vector">s1: vector entry read (V)</input_port>
-      <input_port name="arg1" type="int">i: sector centre pi*i/128 (angle8)</input_port>
-      <input_port name="arg2" type="int">j: sector half-width pi*|j|/256 (i8)</input_port>
+      <input_port name="arg0" type="Vector">arg0: s1, vector entry read (V)</input_port>
+      <input_port name="arg1" type="int">arg1: i, sector centre pi*i/128 (angle8)</input_port>
+      <input_port name="arg2" type="int">arg2: j, sector half-width pi*|j|/256 (i8)</input_port>
       <MetadataFields>
         <Metadata description="SUCCESS if s1 lies in the sector (j = 0: if |s1| &lt; 0.1)"/>
       </MetadataFields>

@@ -30,43 +30,43 @@
   </BehaviorTree>
   <TreeNodesModel>
     <Decorator ID="Repeati">
-      <input_port name="arg0" type="int">n: number of child successes (n100)</input_port>
+      <input_port name="arg0" type="int">arg0: n, number of child successes (n100)</input_port>
       <MetadataFields>
-        <Metadata description="RUNNING until the child has succeeded n times (Algorithm 8)"/>
+        <Metadata description="The thesis' Repeat(n) decorator (BehaviorTree.CPP's built-in Repeat, with num_cycles, is another node): RUNNING until the child has succeeded n times (Algorithm 8)"/>
       </MetadataFields>
     </Decorator>
     <Action ID="Mulav">
-      <output_port name="arg0" type="Vector">d: vector entry written (V!)</output_port>
-      <input_port name="arg1" type="Vector">s1: vector entry read (V)</input_port>
-      <input_port name="arg2" type="double">f: real factor (f32)</input_port>
-      <input_port name="arg3" type="Vector">s2: vector entry read (V)</input_port>
+      <output_port name="arg0" type="Vector">arg0: d, vector entry written (V!)</output_port>
+      <input_port name="arg1" type="Vector">arg1: s1, vector entry read (V)</input_port>
+      <input_port name="arg2" type="double">arg2: f, real factor (f32)</input_port>
+      <input_port name="arg3" type="Vector">arg3: s2, vector entry read (V)</input_port>
       <MetadataFields>
         <Metadata description="d &lt;- s1 + f*s2 (vectors)"/>
       </MetadataFields>
     </Action>
     <Condition ID="Ifsect">
-      <input_port name="arg0" type="Vector">s1: vector entry read (V)</input_port>
-      <input_port name="arg1" type="int">i: sector centre pi*i/128 (angle8)</input_port>
-      <input_port name="arg2" type="int">j: sector half-width pi*|j|/256 (i8)</input_port>
+      <input_port name="arg0" type="Vector">arg0: s1, vector entry read (V)</input_port>
+      <input_port name="arg1" type="int">arg1: i, sector centre pi*i/128 (angle8)</input_port>
+      <input_port name="arg2" type="int">arg2: j, sector half-width pi*|j|/256 (i8)</input_port>
       <MetadataFields>
         <Metadata description="SUCCESS if s1 lies in the sector (j = 0: if |s1| &lt; 0.1)"/>
       </MetadataFields>
     </Condition>
     <Action ID="Attraction">
-      <input_port name="arg0" type="double">attraction (a &gt; 0) or repulsion (a &lt; 0) strength (f5)</input_port>
+      <input_port name="arg0" type="double">arg0: attraction (a &gt; 0) or repulsion (a &lt; 0) strength (f5)</input_port>
       <MetadataFields>
         <Metadata description="Move towards (a &gt; 0) or away from (a &lt; 0) neighbours, avoiding obstacles; straight on with no neighbour"/>
       </MetadataFields>
     </Action>
     <Condition ID="NeighbourCount">
-      <input_port name="arg0" type="double">steepness k (k &lt; 0: inverted) (fx53)</input_port>
-      <input_port name="arg1" type="double">centre l (fx53)</input_port>
+      <input_port name="arg0" type="double">arg0: steepness k (k &lt; 0: inverted) (fx53)</input_port>
+      <input_port name="arg1" type="double">arg1: centre l (fx53)</input_port>
       <MetadataFields>
         <Metadata description="SUCCESS with probability 1/(1+exp(k*(l-sn)))"/>
       </MetadataFields>
     </Condition>
     <Condition ID="Porter">
-      <input_port name="arg0" type="double">b of FixedProbability (fx53)</input_port>
+      <input_port name="arg0" type="double">arg0: b of FixedProbability (fx53)</input_port>
       <MetadataFields>
         <Metadata description="If another porter of the same load is near (sp &gt; 0) and the robot is not at a lifting point, SUCCESS with a fixed probability"/>
       </MetadataFields>
@@ -76,5 +76,6 @@
         <Metadata description="With an obstacle close ahead (|vprox| &gt; 0.2), vote away from it and succeed; otherwise fail"/>
       </MetadataFields>
     </Action>
+    <SubTree ID="Search"/>
   </TreeNodesModel>
 </root>

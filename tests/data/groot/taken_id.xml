@@ -4,13 +4,13 @@
       <Exploration/>
       <SubTree ID="Exploration"/>
       <Attraction arg0="1.000"/>
-      <SubTree ID="Attraction_1_000"/>
+      <SubTree ID="Attraction"/>
     </ReactiveFallback>
   </BehaviorTree>
   <BehaviorTree ID="Exploration">
     <Movcv arg0="{vvote}" arg1="64"/>
   </BehaviorTree>
-  <BehaviorTree ID="Attraction_1_000">
+  <BehaviorTree ID="Attraction">
     <Attraction arg0="-1.000"/>
   </BehaviorTree>
 </root>
