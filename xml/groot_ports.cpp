@@ -52,22 +52,18 @@ void collectUses(XMLElement& e, const std::string& id, std::vector<XMLElement*>&
   for (XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) collectUses(*c, id, out);
 }
 
-/// Every <SubTree> under `e` that uses a tree of `folded` becomes the behaviour element.
-void replaceUses(XMLElement& e, const Folded& folded, tinyxml2::XMLDocument& dom) {
-  for (XMLElement* c = e.FirstChildElement(); c;) {
-    XMLElement* next = c->NextSiblingElement();
+/// Every <SubTree> under `e` that uses a tree of `folded` becomes the behaviour element, in
+/// place (so that diagnostics keep its line).
+void replaceUses(XMLElement& e, const Folded& folded) {
+  for (XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) {
     const auto it = isSubTree(*c) && c->Attribute("ID") ? folded.find(c->Attribute("ID")) : folded.end();
     if (it == folded.end()) {
-      replaceUses(*c, folded, dom);
-    } else {
-      XMLElement* call = dom.NewElement(it->second->name.c_str());
-      for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a; a = a->Next())
-        if (std::strcmp(a->Name(), "ID") != 0 && !(std::strcmp(a->Name(), "name") == 0 && it->second->name == a->Value()))
-          call->SetAttribute(a->Name(), a->Value());
-      e.InsertAfterChild(c, call);
-      e.DeleteChild(c);
+      replaceUses(*c, folded);
+      continue;
     }
-    c = next;
+    c->SetName(it->second->name.c_str());
+    c->DeleteAttribute("ID");
+    if (const char* label = c->Attribute("name"); label && it->second->name == label) c->DeleteAttribute("name");
   }
 }
 
@@ -79,7 +75,7 @@ bool showsPortedBehaviour(const XMLElement& tree, const Behaviour& b, const Fold
   // A copy in the same document, so that SubTrees to other trees still resolve.
   XMLElement* holder = dom.NewElement("BehaviorTree");
   holder->InsertEndChild(body->DeepClone(&dom));
-  replaceUses(*holder, folded, dom);
+  replaceUses(*holder, folded);
   const bool same = showsBehaviour(*holder, {&b, portReferences(b)}, library);
   dom.DeleteNode(holder);
   return same;
@@ -145,7 +141,7 @@ void foldPortedBehaviourTrees(TreeDocument& document, const BehaviourLibrary& li
     if (folded.count(t->Attribute("ID") ? t->Attribute("ID") : "")) {
       root->DeleteChild(t);
     } else {
-      replaceUses(*t, folded, dom);
+      replaceUses(*t, folded);
       kept.push_back(t);
     }
   }

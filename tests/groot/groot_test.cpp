@@ -2,6 +2,7 @@
 // files saved back from Groot 1, errors, strict XML, and the command-line programs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -333,11 +334,13 @@ TEST(GrootSubtreeView, AnArgumentEditedAsASubTreePortComesBack) {
             "</root>\n");
   // A value a behaviour cannot take is reported as in a compact file.
   std::string bad = readData("sample.groot1.subtree.xml");
-  bad.replace(bad.find(use), use.size(), "<SubTree ID=\"Porter\" arg0=\"{sscr}\"/>");
+  const std::size_t at = bad.find(use);
+  bad.replace(at, use.size(), "<SubTree ID=\"Porter\" arg0=\"{sscr}\"/>");
+  const std::string line = std::to_string(1 + std::count(bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
   bt::Diagnostics d;
   EXPECT_FALSE(xml::readGrootText(bad, "bad.xml", shippedLibrary(), d));
-  EXPECT_NE(bt::formatAll(d).find("bad.xml:"), std::string::npos) << bt::formatAll(d);
-  EXPECT_NE(bt::formatAll(d).find("/Porter: arg0"), std::string::npos) << bt::formatAll(d);
+  EXPECT_EQ(bt::formatAll(d).rfind("bad.xml:" + line + ": /BehaviorTree[MainTree]/ReactiveFallback/ReactiveSequence/Porter: arg0", 0), 0u)
+      << bt::formatAll(d);
 }
 
 TEST(GrootSubtreeView, ATreeThatLooksGeneratedIsRefused) {
