@@ -26,7 +26,8 @@ struct GrootOptions {
 /// Behaviours are one node each (Leaf); one generated <BehaviorTree ID="Porter"> per behaviour
 /// with its parameters as SubTree ports (Subtree; nested behaviours too; see groot_ports.h), or
 /// one per call, <BehaviorTree ID=behaviourTreeId(...)>, for a behaviour no port can feed; or
-/// expanded (Inline: the output shows expandDocument(document)). name attributes, comments and the XML declaration are kept, and
+/// expanded (Inline: the output shows expandDocument(document)). name attributes, comments and
+/// the XML declaration are kept, and
 /// the first comment records what `swarmbt compact` needs to give back the source exactly.
 /// nullopt, with diagnostics appended to `out`, when the subtree view cannot be written
 /// without ambiguity (a tree of the input already shows a behaviour under its generated ID).
