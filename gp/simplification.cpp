@@ -3,6 +3,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "gp/composite_kind.h"
 #include "nodes/manifest.h"
 
 namespace swarmbt::gp {
@@ -13,20 +14,13 @@ constexpr unsigned kAny = kMaySucceed | kMayFail | kMayRun;
 // in any case.
 constexpr int kMaxNesting = 64;
 
-bool endsWith(std::string_view name, std::string_view kind) {
-  return name.size() >= kind.size() && name.substr(name.size() - kind.size()) == kind;
-}
-
-bool isSequence(std::string_view name) { return endsWith(name, "Sequence"); }
-bool isFallback(std::string_view name) { return endsWith(name, "Fallback"); }
-
 bool isComposite(const tinyxml2::XMLElement& e) {
   const nodes::NodeSpec* spec = nodes::findNode(e.Name());
-  return spec && spec->kind == nodes::NodeKind::Control && (isSequence(e.Name()) || isFallback(e.Name()));
+  return spec && spec->kind == nodes::NodeKind::Control && (isSequenceName(e.Name()) || isFallbackName(e.Name()));
 }
 
 /// A sequence goes past a child only on SUCCESS, a fallback only on FAILURE.
-unsigned passOn(std::string_view composite) { return isSequence(composite) ? kMaySucceed : kMayFail; }
+unsigned passOn(std::string_view composite) { return isSequenceName(composite) ? kMaySucceed : kMayFail; }
 
 unsigned outcomesAt(const tinyxml2::XMLElement& node, const xml::BehaviourLibrary& library, int nesting) {
   if (nesting > kMaxNesting) return kAny;

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gp/composite_kind.h"
 #include "gp/initialisation.h"
 
 namespace swarmbt::gp {
@@ -12,11 +13,6 @@ namespace {
 
 std::size_t index(std::size_t count, bt::Rng& rng) {
   return static_cast<std::size_t>(rng.uniformInt(0, static_cast<std::int64_t>(count) - 1));
-}
-
-/// Whether a control node's name says what kind it is ("ReactiveSequence" ends in "Sequence").
-bool endsWith(const std::string& name, std::string_view kind) {
-  return name.size() >= kind.size() && name.compare(name.size() - kind.size(), kind.size(), kind) == 0;
 }
 
 const Primitive* functionNamed(const PrimitiveSet& set, const char* name) {
@@ -39,7 +35,7 @@ const tinyxml2::XMLElement* rule(const PrimitiveSet& set, tinyxml2::XMLDocument&
   for (const Primitive& p : set.functions()) {
     if (p.min_children > 2 || p.max_children < 2) continue;
     pairs.push_back(&p);
-    if (endsWith(p.name, "Sequence")) sequences.push_back(&p);
+    if (isSequenceName(p.name)) sequences.push_back(&p);
   }
   for (const Primitive& p : set.terminals()) (p.condition ? conditions : actions).push_back(&p);
   const auto& tops = sequences.empty() ? pairs : sequences;
@@ -110,7 +106,7 @@ bool mutateInsert(Genome& genome, const PrimitiveSet& set, int subtree_depth_max
   for (const Primitive& p : set.functions()) {
     if (p.min_children > 2 || p.max_children < 2) continue;
     pairs.push_back(&p);
-    if (endsWith(p.name, "Fallback")) fallbacks.push_back(&p);
+    if (isFallbackName(p.name)) fallbacks.push_back(&p);
   }
   const auto& wrappers = shape == InsertShape::Rule && !fallbacks.empty() ? fallbacks : pairs;
   if (wrappers.empty()) return false;
