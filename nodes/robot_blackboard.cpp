@@ -24,6 +24,8 @@ const std::vector<bt::EntrySpec>& robotBlackboardSchema() {
     s.push_back(sensed("sn", ValueType::Scalar, {}, "number of neighbours"));
     s.push_back(sensed("sr", ValueType::Scalar, {}, "number of recruiting neighbours"));
     s.push_back(sensed("sp", ValueType::Scalar, {}, "number of porters of the same load"));
+    s.push_back(sensed("sg", ValueType::Scalar, {},
+                       "share of the load's lifting points known to be taken (1: the whole group is there)"));
     bt::EntrySpec pvote{"pvote", ValueType::Scalar, Access::ReadWrite, true, true, 0.0, {},
                         "voted platform command"};
     bt::EntrySpec vvote{"vvote", ValueType::Vector, Access::ReadWrite, true, true, 0.0, {},

@@ -6,10 +6,10 @@
 
 namespace swarmbt::nodes {
 
-/// The entries of SPEC §4 / Table 7.4, in this order: the schema's entry i is RobotEntry i,
+/// The entries of SPEC §4 / Table 7.4 (and sg, issue 15), in this order: the schema's entry i is RobotEntry i,
 /// so the simulator fills a blackboard by index without looking up a name.
 enum RobotEntry : std::size_t {
-  kVprox, kVattr, kVrecr, kVhome, kVlift, kSn, kSr, kSp,
+  kVprox, kVattr, kVrecr, kVhome, kVlift, kSn, kSr, kSp, kSg,
   kPvote, kVvote, kSzero, kVzero, kSscr, kVscr,
   kRobotEntryCount
 };

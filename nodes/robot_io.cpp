@@ -13,6 +13,7 @@ void setInputs(bt::Blackboard& bb, const RobotInputs& in) {
   bb.scalar(kSn) = in.sn;
   bb.scalar(kSr) = in.sr;
   bb.scalar(kSp) = in.sp;
+  bb.scalar(kSg) = in.sg;
 }
 
 RobotVotes readVotes(const bt::Blackboard& bb) { return {bb.scalar(kPvote), bb.vector(kVvote)}; }

@@ -20,6 +20,7 @@ struct RobotInputs {
   double sn = 0;         ///< neighbours
   double sr = 0;         ///< recruiting neighbours
   double sp = 0;         ///< porters of the robot's group (0 when it is in none)
+  double sg = 0;         ///< share of its load's lifting points known to be taken, in [0, 1] (0: no load)
 };
 
 /// What the tree voted in one tick.

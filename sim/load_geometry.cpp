@@ -24,11 +24,24 @@ LoadGeometry loadGeometry(int porters) {
     const double hx = width / 2, hy = length / 2;
     g.outline = {{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}};
     g.lifting_points = {{0.0, -pointRadius}, {0.0, pointRadius}};  // exact zeros in x
-  } else {
+  } else if (n < kFramePorters) {
     // Area of a regular n-gon of circumradius r: (n/2) r² sin(2π/n).
     const double r = std::sqrt(2.0 * g.area_m2 / (n * std::sin(2.0 * pi / n)));
     for (int k = 0; k < n; ++k) g.outline.push_back(bt::Vec2::polar(r, pi / n + 2.0 * pi * k / n));
+  } else {
+    // Frame between circumradii r_p ± δ: area (n/2) sin(2π/n) ((r_p + δ)² − (r_p − δ)²)
+    // = 2 n sin(2π/n) r_p δ.
+    const double delta = g.area_m2 / (2.0 * n * std::sin(2.0 * pi / n) * pointRadius);
+    for (int k = 0; k < n; ++k) {
+      g.outline.push_back(bt::Vec2::polar(pointRadius + delta, pi / n + 2.0 * pi * k / n));
+      g.hole.push_back(bt::Vec2::polar(pointRadius - delta, pi / n + 2.0 * pi * k / n));
+    }
+    for (int k = 0; k < n; ++k) {
+      const int next = (k + 1) % n;
+      g.parts.push_back({g.hole[k], g.outline[k], g.outline[next], g.hole[next]});  // counter-clockwise
+    }
   }
+  if (g.parts.empty()) g.parts.push_back(g.outline);
   for (const bt::Vec2& v : g.outline) g.circumradius_m = std::max(g.circumradius_m, v.length());
   return g;
 }

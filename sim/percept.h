@@ -19,6 +19,7 @@ struct Percept {
   int neighbours = 0;  ///< sn: robots within r_bcam
   int recruiters = 0;  ///< sr
   int porters = 0;     ///< sp
+  double group_share = 0;  ///< sg: the load's lifting points known to be taken / m (1 while carrying)
 
   bool nest_seen = false;     ///< H
   double nest_range_m = 0;    ///< r_h, centre to the nearest nest marker

@@ -37,7 +37,7 @@ namespace {
 
 // Where each part of a scenario came from, for diagnostics.
 struct Origins {
-  int root = 0, arena = 0, nest = 0, robots = 0, times = 0;
+  int root = 0, arena = 0, nest = 0, robots = 0, times = 0, agreement = 0;
   std::vector<int> markers, loads;
 };
 
@@ -102,8 +102,10 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
   for (std::size_t i = 0; i < s.loads.size(); ++i) {
     const LoadSpec& l = s.loads[i];
     const int line = lineOf(at.loads, i);
-    if (l.porters < 2 || l.porters > 4) {
-      c.error(line, indexed("Load", i), "porters must be 2, 3 or 4, got " + std::to_string(l.porters));
+    if (l.porters < kMinPorters || l.porters > kMaxPorters) {
+      c.error(line, indexed("Load", i),
+              "porters must be " + std::to_string(kMinPorters) + " to " + std::to_string(kMaxPorters) + ", got " +
+                  std::to_string(l.porters));
       outlines.emplace_back();
       continue;
     }
@@ -259,6 +261,16 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
       rd.onlyAttributes(e, path, {"explore", "control"});
       rd.number(e, path, "explore", s.t_explore_s);
       rd.number(e, path, "control", s.t_sim_s);
+    } else if (tag == "Agreement") {
+      at.agreement = e->GetLineNum();
+      rd.onlyAttributes(e, path, {"flooding"});
+      const char* flooding = e->Attribute("flooding");
+      if (!flooding)
+        rd.error(e, path, "missing attribute flooding");
+      else if (std::string(flooding) == "all")
+        s.flood_all_loads = true;
+      else if (std::string(flooding) != "large")
+        rd.error(e, path, "flooding must be \"large\" or \"all\", got \"" + std::string(flooding) + "\"");
     } else if (tag == "Load") {
       rd.onlyAttributes(e, path, {"porters", "x", "y", "angle"});
       LoadSpec l;
@@ -269,7 +281,7 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
       s.loads.push_back(l);
       at.loads.push_back(e->GetLineNum());
     } else {
-      rd.error(e, path, "unknown element <" + tag + "> (expected <Arena>, <Nest>, <Robots>, <Times> or <Load>)");
+      rd.error(e, path, "unknown element <" + tag + "> (expected <Arena>, <Nest>, <Robots>, <Times>, <Agreement> or <Load>)");
     }
   }
   if (!explicitMarkers) s.nest_markers = defaultNestMarkers(s.arena_width_m, s.arena_height_m);
@@ -300,6 +312,7 @@ std::string writeScenarioText(const Scenario& s) {
   t += "  <Robots count=\"" + std::to_string(s.robots) + "\" xmin=\"" + n(s.start.xmin_m) + "\" xmax=\"" +
        n(s.start.xmax_m) + "\" ymin=\"" + n(s.start.ymin_m) + "\" ymax=\"" + n(s.start.ymax_m) + "\"/>\n";
   t += "  <Times explore=\"" + n(s.t_explore_s) + "\" control=\"" + n(s.t_sim_s) + "\"/>\n";
+  if (s.flood_all_loads) t += "  <Agreement flooding=\"all\"/>\n";
   for (const LoadSpec& l : s.loads)
     t += "  <Load porters=\"" + std::to_string(l.porters) + "\" x=\"" + n(l.x_m) + "\" y=\"" + n(l.y_m) +
          "\" angle=\"" + n(l.angle_rad) + "\"/>\n";

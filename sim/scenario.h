@@ -12,7 +12,7 @@ namespace swarmbt::sim {
 
 /// One load of a scenario: its porter count and its pose in the global frame.
 struct LoadSpec {
-  int porters = 2;        ///< n = m: 2, 3 or 4
+  int porters = 2;        ///< n = m: 2..8
   double x_m = 0, y_m = 0;
   double angle_rad = 0;   ///< rotation of the load frame (see LoadGeometry)
 };
@@ -36,6 +36,15 @@ struct Scenario {
   double t_explore_s = 10.0;           ///< Exploration phase, not scored
   double t_sim_s = 120.0;              ///< controller phase, scored
   std::uint64_t seed = 1;              ///< default run seed (`simulate --seed` overrides it)
+  /// Group agreement (docs/simulator.md): false: SPEC §8's direct rule for loads of up to 4
+  /// porters and flooded agreement for larger ones; true (`<Agreement flooding="all"/>`):
+  /// flooded agreement for every load.
+  bool flood_all_loads = false;
+
+  /// Whether the porters of an m-porter load agree by flooding (else by SPEC §8 directly).
+  bool floods(int porters) const { return flood_all_loads || porters >= kFloodedPorters; }
+  /// Loads of this many porters or more always use flooded agreement.
+  static constexpr int kFloodedPorters = 5;
 
   /// The walls as a region: [-w/2, w/2] x [-h/2, h/2].
   Region arena() const { return {-arena_width_m / 2, arena_width_m / 2, -arena_height_m / 2, arena_height_m / 2}; }

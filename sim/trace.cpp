@@ -40,10 +40,12 @@ void JsonLinesTrace::begin(const World& world, std::uint64_t seed) {
   Json loads = Json::array();
   for (std::size_t k = 0; k < world.loadCount(); ++k) {
     const LoadState& l = world.load(k);
-    loads.push_back({{"id", l.id},
-                     {"porters", l.geometry.porters},
-                     {"outline", points(l.geometry.outline)},
-                     {"lifting_points", points(l.geometry.lifting_points)}});
+    Json load = {{"id", l.id},
+                 {"porters", l.geometry.porters},
+                 {"outline", points(l.geometry.outline)},
+                 {"lifting_points", points(l.geometry.lifting_points)}};
+    if (!l.geometry.hole.empty()) load["hole"] = points(l.geometry.hole);  // frames of 5..8 porters
+    loads.push_back(std::move(load));
   }
   h["loads"] = std::move(loads);
   h["control_period"] = num(kControlPeriod_s);

@@ -145,6 +145,7 @@ void World::build(const std::vector<RobotPlacement>& placements) {
   }
   near_.assign(n * n, 0);
   heard_.assign(n * n, 0);
+  agreement_ = FloodedAgreement(n);
 
   // Loads: static while resting, dynamic while carried.
   loads_.resize(scenario_.loads.size());
@@ -165,19 +166,22 @@ void World::build(const std::vector<RobotPlacement>& placements) {
     bd.angle = static_cast<float>(spec.angle_rad);
     bd.userData.pointer = k;
     l.body = world_->CreateBody(&bd);
-    b2PolygonShape poly;
-    std::vector<b2Vec2> vertices;
-    for (const bt::Vec2& v : l.state.geometry.outline) vertices.push_back(toB2(v));
-    poly.Set(vertices.data(), static_cast<int32>(vertices.size()));
-    b2FixtureDef fd;
-    fd.shape = &poly;
-    fd.density = static_cast<float>(kLoadDensity_kgpm2);
-    fd.friction = kFriction;
-    fd.restitution = kRestitution;
-    fd.filter.categoryBits = kLoadBits;
-    fd.filter.maskBits = kWallBits;
-    fd.userData.pointer = k;
-    l.body->CreateFixture(&fd);
+    for (const std::vector<bt::Vec2>& part : l.state.geometry.parts) {
+      b2PolygonShape poly;
+      std::vector<b2Vec2> vertices;
+      for (const bt::Vec2& v : part) vertices.push_back(toB2(v));
+      poly.Set(vertices.data(), static_cast<int32>(vertices.size()));
+      b2FixtureDef fd;
+      fd.shape = &poly;
+      fd.density = static_cast<float>(kLoadDensity_kgpm2);
+      fd.friction = kFriction;
+      fd.restitution = kRestitution;
+      fd.filter.categoryBits = kLoadBits;
+      fd.filter.maskBits = kWallBits;
+      fd.userData.pointer = k;
+      l.body->CreateFixture(&fd);
+    }
+    anyFloodedLoad_ = anyFloodedLoad_ || scenario_.floods(spec.porters);
     updateLoadShape(l);
   }
 }
@@ -189,6 +193,11 @@ void World::updateLoadShape(Load& l) {
     l.outline.push_back(toGlobal(v, l.state.position_m, l.state.angle_rad));
   for (const bt::Vec2& v : l.state.geometry.lifting_points)
     l.liftingPoints.push_back(toGlobal(v, l.state.position_m, l.state.angle_rad));
+  l.parts.resize(l.state.geometry.parts.size());
+  for (std::size_t k = 0; k < l.parts.size(); ++k) {
+    l.parts[k].clear();
+    for (const bt::Vec2& v : l.state.geometry.parts[k]) l.parts[k].push_back(toGlobal(v, l.state.position_m, l.state.angle_rad));
+  }
 }
 
 void World::step(std::span<bt::Tree* const> controllers) {
@@ -230,7 +239,7 @@ void World::control(std::span<bt::Tree* const> controllers) {
     const Percept& p = r.percept;
     const nodes::RobotVotes votes = nodes::tickRobot(
         *tree, {p.vprox, p.vattr, p.vrecr, p.vhome, p.vlift, static_cast<double>(p.neighbours),
-                static_cast<double>(p.recruiters), static_cast<double>(p.porters)});
+                static_cast<double>(p.recruiters), static_cast<double>(p.porters), p.group_share});
     setVote(i, votes.pvote, votes.vvote);
   }
 }
@@ -245,6 +254,12 @@ void World::setVote(std::size_t robot, double pvote, bt::Vec2 vvote_heading) {
 
 void World::communicate() {
   const std::size_t n = robots_.size();
+  // Robots of loads that agree by flooding are decided by agreeByFlooding; the rest by the
+  // direct rule below (SPEC §8). No robot of one kind ever shares a group with the other.
+  std::vector<unsigned char> flooded(n, 0);
+  if (anyFloodedLoad_)
+    for (std::size_t i = 0; i < n; ++i) flooded[i] = agreesByFlooding(i) ? 1 : 0;
+
   // Group ids (SPEC §8, Table 7.3) from this step's messages: with the platform down, a robot
   // under a marker of load l joins group l when at least m distinct robots (itself included)
   // report l; otherwise it has no group (a porter leaving its point breaks the group for all).
@@ -253,7 +268,7 @@ void World::communicate() {
   for (std::size_t i = 0; i < n; ++i) {
     const RobotState& s = robots_[i].state;
     group[i] = s.group;
-    if (s.platform_up) continue;
+    if (s.platform_up || flooded[i]) continue;
     const int l = s.load_seen;
     int count = 0;
     if (l != 0) {
@@ -264,10 +279,12 @@ void World::communicate() {
     group[i] = (l != 0 && count >= robots_[i].multiplicity) ? l : 0;
   }
   for (std::size_t i = 0; i < n; ++i) robots_[i].state.group = group[i];
+  if (anyFloodedLoad_) agreeByFlooding(flooded);
 
   // Negotiation (eq 7.17, 7.18 as amended in SPEC §8): sum the votes of the neighbours of the
   // same non-zero group; no motion while the group's platform command is non-zero.
   for (std::size_t i = 0; i < n; ++i) {
+    if (flooded[i]) continue;
     RobotState& s = robots_[i].state;
     double p = s.pvote;
     bt::Vec2 v = s.vvote;

@@ -7,6 +7,7 @@
 
 #include "bt/tree.h"
 #include "bt/vec2.h"
+#include "sim/flooded_agreement.h"
 #include "sim/load_geometry.h"
 #include "sim/percept.h"
 #include "sim/rotation.h"
@@ -63,6 +64,7 @@ struct LoadState {
 /// robots and the loads; everything else (cameras, neighbours, nest, messages) computed
 /// directly. A control step runs the stages for all robots in turn:
 ///   sense → control → communicate (broadcast, group ids, negotiation) → act → physics.
+/// Loads the scenario marks as flooded (Scenario::floods) agree by FloodedAgreement.
 /// step() does them all; they are public so that tests can script a step stage by stage.
 /// A World is single-threaded and owns no global state: one per thread is safe.
 class World {
@@ -128,12 +130,14 @@ class World {
     Rotation fromHeading;                                   // heading frame -> global (by ϕ)
     int multiplicity = 0;                                   // m of the load seen
     int messageLoad = 0;                                    // l of the last broadcast message
+    int point = -1;  // lifting point of the flooded agreement it votes for (kept while carrying)
   };
   struct Load {
     LoadState state;
     b2Body* body = nullptr;
     std::vector<b2Joint*> joints;
     std::vector<bt::Vec2> outline;        // global frame, current pose
+    std::vector<std::vector<bt::Vec2>> parts;  // the body's convex pieces, global frame, current pose
     std::vector<bt::Vec2> liftingPoints;  // global frame, current pose
     std::vector<long> coverSteps;         // per lifting point: scored steps with a robot under it
   };
@@ -142,6 +146,9 @@ class World {
   void updateLoadShape(Load& load);
   void senseProximity(std::size_t i);
   void senseCamera(std::size_t i);
+  bool agreesByFlooding(std::size_t robot) const;
+  double groupShare(std::size_t robot) const;
+  void agreeByFlooding(const std::vector<unsigned char>& flooded);
   void lift(std::size_t load);
   void lower(std::size_t load);
   bool near(std::size_t i, std::size_t j) const { return near_[i * robots_.size() + j] != 0; }
@@ -156,6 +163,8 @@ class World {
   std::vector<unsigned char> near_;   // N x N: within r_bcam = r_comms now
   std::vector<unsigned char> heard_;  // N x N: message of the previous step received
   std::vector<b2Fixture*> candidates_;  // scratch for the ray casts
+  FloodedAgreement agreement_{0};
+  bool anyFloodedLoad_ = false;
   long steps_ = 0;        // control steps done (physics() counts them)
   long scoreStart_ = 0;   // steps_ when the scoring began
   bool scoring_ = false;

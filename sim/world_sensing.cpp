@@ -122,6 +122,7 @@ void World::sense() {
     }
 
     senseCamera(i);
+    p.group_share = groupShare(i);
   }
 
   // Coverage of the lifting points (SPEC §10): a robot's camera sees the marker, or the load
@@ -176,7 +177,7 @@ void World::senseProximity(std::size_t i) {
       }
       if (s.position_m.x + reach >= xmin && s.position_m.x - reach <= xmax && s.position_m.y + reach >= ymin &&
           s.position_m.y - reach <= ymax)
-        candidates_.push_back(l.body->GetFixtureList());
+        for (b2Fixture* f = l.body->GetFixtureList(); f; f = f->GetNext()) candidates_.push_back(f);
     }
   }
   if (candidates_.empty()) return;
@@ -242,7 +243,9 @@ void World::senseCamera(std::size_t i) {
     }
     if (!onMarker) {
       if (marker) continue;  // a marker of another load is already in view
-      if (!convexOverlap(square, l.outline)) continue;
+      bool overlaps = false;
+      for (const std::vector<bt::Vec2>& part : l.parts) overlaps = overlaps || convexOverlap(square, part);
+      if (!overlaps) continue;
     }
     const bool better = (onMarker && !marker) || (onMarker == marker && nearestRange < bestRange);
     if (!better) continue;

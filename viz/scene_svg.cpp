@@ -50,11 +50,24 @@ void drawLoad(std::string& out, const SceneLayout& L, const TraceLoad& load, con
          " " + px(L.yPx(s.y_m)) + ")\" opacity=\"" + (s.state == LoadState::Delivered ? "0.5" : "1") + "\">";
   out += "<g transform=\"rotate(" + svgDegrees(s.angle_rad) + ")\">";
   out += "<polygon points=\"";
+  auto vertex = [&](bt::Vec2 v) { out += px(L.scale_px_per_m * v.x) + "," + px(-L.scale_px_per_m * v.y); };
   for (std::size_t i = 0; i < load.outline.size(); ++i) {
     if (i) out += ' ';
-    out += px(L.scale_px_per_m * load.outline[i].x) + "," + px(-L.scale_px_per_m * load.outline[i].y);
+    vertex(load.outline[i]);
   }
-  out += "\" fill=\"" + colour + "\" fill-opacity=\"" + formatNumber(kLoadFillOpacity[state], 2) + "\" stroke=\"" +
+  // A frame: one polygon that goes round the outline, across to the hole and round it the other
+  // way, filled even-odd, so that the page's script styles it like any other load.
+  if (!load.hole.empty()) {
+    out += ' ';
+    vertex(load.outline[0]);
+    for (std::size_t i = load.hole.size(); i-- > 0;) {
+      out += ' ';
+      vertex(load.hole[(i + 1) % load.hole.size()]);
+    }
+    out += ' ';
+    vertex(load.hole[0]);
+  }
+  out += "\"" + std::string(load.hole.empty() ? "" : " fill-rule=\"evenodd\"") + " fill=\"" + colour + "\" fill-opacity=\"" + formatNumber(kLoadFillOpacity[state], 2) + "\" stroke=\"" +
          colour + "\" stroke-width=\"2\" stroke-dasharray=\"" + (s.state == LoadState::Delivered ? "5 3" : "none") + "\"/>";
   for (const bt::Vec2& p : load.lifting_points)
     out += "<circle cx=\"" + px(L.scale_px_per_m * p.x) + "\" cy=\"" + px(-L.scale_px_per_m * p.y) + "\" r=\"" +

@@ -130,6 +130,10 @@ TraceHeader readHeader(const Json& line) {
     load.outline = points(member(loads[i], "outline"), path + ".outline");
     if (load.outline.size() < 2) throw LineError{path + ".outline", "needs at least 2 points"};
     load.lifting_points = points(member(loads[i], "lifting_points"), path + ".lifting_points");
+    if (loads[i].contains("hole")) {
+      load.hole = points(loads[i]["hole"], path + ".hole");
+      if (load.hole.size() < 3) throw LineError{path + ".hole", "needs at least 3 points"};
+    }
     h.loads.push_back(std::move(load));
   }
   h.control_period_s = number(member(line, "control_period"), "control_period");

@@ -16,6 +16,7 @@ struct TraceLoad {
   int id = 0;
   int porters = 0;
   std::vector<bt::Vec2> outline;         ///< polygon in the load's frame, metres
+  std::vector<bt::Vec2> hole;            ///< inner polygon of a frame load (5..8 porters), else empty
   std::vector<bt::Vec2> lifting_points;  ///< in the load's frame, metres
 };
 

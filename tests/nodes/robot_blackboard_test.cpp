@@ -1,4 +1,4 @@
-// The robot blackboard of SPEC §4 / Table 7.4: the 14 entries in RobotEntry order with their
+// The robot blackboard of SPEC §4 / Table 7.4: the 15 entries in RobotEntry order with their
 // types, access, per-tick resets and initial values.
 #include "nodes/robot_blackboard.h"
 
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bt/blackboard.h"
+#include "nodes/robot_io.h"
 
 namespace swarmbt {
 namespace {
@@ -36,6 +37,7 @@ const Row kRows[] = {
     {kSn, "sn", ValueType::Scalar, Access::Read, false, 0, {}},
     {kSr, "sr", ValueType::Scalar, Access::Read, false, 0, {}},
     {kSp, "sp", ValueType::Scalar, Access::Read, false, 0, {}},
+    {kSg, "sg", ValueType::Scalar, Access::Read, false, 0, {}},
     {kPvote, "pvote", ValueType::Scalar, Access::ReadWrite, true, 0, {}},
     {kVvote, "vvote", ValueType::Vector, Access::ReadWrite, true, 0, {0, 0}},
     {kSzero, "szero", ValueType::Scalar, Access::Read, false, 0, {}},
@@ -44,10 +46,10 @@ const Row kRows[] = {
     {kVscr, "vscr", ValueType::Vector, Access::ReadWrite, false, 0, {0, 0}},
 };
 
-TEST(RobotBlackboardTest, HasTheFourteenEntriesInRobotEntryOrder) {
+TEST(RobotBlackboardTest, HasTheFifteenEntriesInRobotEntryOrder) {
   const auto& schema = robotBlackboardSchema();
-  ASSERT_EQ(schema.size(), 14u);
-  ASSERT_EQ(static_cast<std::size_t>(kRobotEntryCount), 14u);
+  ASSERT_EQ(schema.size(), 15u);
+  ASSERT_EQ(static_cast<std::size_t>(kRobotEntryCount), 15u);
   for (const Row& r : kRows) {
     SCOPED_TRACE(r.name);
     const bt::EntrySpec& e = schema[r.entry];
@@ -95,6 +97,30 @@ TEST(RobotBlackboardTest, OnlyTheVotesAreGuardedAndReset) {
   EXPECT_NE(bb.vectorOut(kVvote).guard, nullptr);
   EXPECT_EQ(bb.scalarOut(kSscr).guard, nullptr);
   EXPECT_EQ(bb.vectorOut(kVscr).guard, nullptr);
+}
+
+TEST(RobotBlackboardTest, SetInputsWritesEverySensorEntry) {
+  bt::Blackboard bb(robotBlackboardSchema());
+  RobotInputs in;
+  in.vprox = {0.1, 0.2};
+  in.vattr = {0.3, 0.4};
+  in.vrecr = {0.5, 0.6};
+  in.vhome = {0.7, 0.8};
+  in.vlift = {0.9, 1.0};
+  in.sn = 3;
+  in.sr = 2;
+  in.sp = 1;
+  in.sg = 0.625;
+  setInputs(bb, in);
+  EXPECT_EQ(bb.vector(kVprox), in.vprox);
+  EXPECT_EQ(bb.vector(kVattr), in.vattr);
+  EXPECT_EQ(bb.vector(kVrecr), in.vrecr);
+  EXPECT_EQ(bb.vector(kVhome), in.vhome);
+  EXPECT_EQ(bb.vector(kVlift), in.vlift);
+  EXPECT_EQ(bb.scalar(kSn), 3.0);
+  EXPECT_EQ(bb.scalar(kSr), 2.0);
+  EXPECT_EQ(bb.scalar(kSp), 1.0);
+  EXPECT_EQ(bb.scalar(kSg), 0.625);
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 // Scenario files: the shipped examples, the built-in default, round trips and error texts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "bt/file_io.h"
 #include "sim/load_geometry.h"
 #include "sim/scenario.h"
@@ -25,6 +28,7 @@ void expectSame(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(a.loads[k].angle_rad, b.loads[k].angle_rad);
   }
   EXPECT_EQ(a.robots, b.robots);
+  EXPECT_EQ(a.flood_all_loads, b.flood_all_loads);
   EXPECT_EQ(a.start.xmin_m, b.start.xmin_m);
   EXPECT_EQ(a.start.xmax_m, b.start.xmax_m);
   EXPECT_EQ(a.start.ymin_m, b.start.ymin_m);
@@ -75,7 +79,7 @@ TEST(Scenario, ShippedThesisFileIsTheDefault) {
 }
 
 TEST(Scenario, ShippedExamplesAreValid) {
-  for (const char* name : {"mixed.xml", "one_load.xml"}) {
+  for (const char* name : {"mixed.xml", "one_load.xml", "big.xml"}) {
     bt::Diagnostics d;
     const auto s = readScenarioFile(kSource + "/examples/scenarios/" + name, d);
     ASSERT_TRUE(s) << name << ": " << bt::formatAll(d);
@@ -86,6 +90,14 @@ TEST(Scenario, ShippedExamplesAreValid) {
   EXPECT_EQ(mixed->loads[0].porters, 3);
   EXPECT_EQ(mixed->loads[1].porters, 4);
   EXPECT_EQ(mixed->nest_markers.size(), 5u);  // the default nest
+  EXPECT_FALSE(mixed->floods(3));
+  EXPECT_FALSE(mixed->floods(4));
+  const auto big = readScenarioFile(kSource + "/examples/scenarios/big.xml", d);
+  ASSERT_EQ(big->loads.size(), 2u);
+  EXPECT_EQ(big->loads[0].porters, 6);
+  EXPECT_EQ(big->loads[1].porters, 8);
+  EXPECT_TRUE(big->floods(6));
+  EXPECT_FALSE(big->flood_all_loads);
 }
 
 TEST(Scenario, WriteThenReadGivesTheSameScenario) {
@@ -103,6 +115,40 @@ TEST(Scenario, WriteThenReadGivesTheSameScenario) {
   const auto back = readScenarioText(writeScenarioText(s), "memory", d);
   ASSERT_TRUE(back) << bt::formatAll(d);
   expectSame(*back, s);
+  EXPECT_EQ(writeScenarioText(s).find("Agreement"), std::string::npos);  // the default is not written
+  s.flood_all_loads = true;
+  s.loads.push_back({7, 0.6, -1.4, 0.0});
+  s.arena_width_m = 6.0;
+  const auto flooded = readScenarioText(writeScenarioText(s), "memory", d);
+  ASSERT_TRUE(flooded) << bt::formatAll(d);
+  expectSame(*flooded, s);
+  EXPECT_TRUE(flooded->floods(2));
+}
+
+TEST(Scenario, AgreementElement) {
+  bt::Diagnostics d;
+  const auto all = readScenarioText(
+      "<Scenario><Agreement flooding=\"all\"/><Load porters=\"2\" x=\"0\" y=\"0\"/></Scenario>", "a.xml", d);
+  ASSERT_TRUE(all) << bt::formatAll(d);
+  EXPECT_TRUE(all->flood_all_loads);
+  const auto large = readScenarioText(
+      "<Scenario><Agreement flooding=\"large\"/><Load porters=\"2\" x=\"0\" y=\"0\"/></Scenario>", "a.xml", d);
+  ASSERT_TRUE(large) << bt::formatAll(d);
+  EXPECT_FALSE(large->flood_all_loads);
+  EXPECT_FALSE(large->floods(4));
+  EXPECT_TRUE(large->floods(5));
+  EXPECT_FALSE(readScenarioText("<Scenario>\n<Agreement flooding=\"some\"/>\n<Agreement/><Load porters=\"2\" x=\"0\" "
+                                "y=\"0\"/></Scenario>",
+                                "a.xml", d));
+  EXPECT_EQ(bt::formatAll(d),
+            "a.xml:2: /Scenario/Agreement: flooding must be \"large\" or \"all\", got \"some\"\n"
+            "a.xml:3: /Scenario/Agreement: <Agreement> may appear only once\n");
+  d.clear();
+  EXPECT_FALSE(readScenarioText("<Scenario><Agreement hops=\"2\"/><Load porters=\"2\" x=\"0\" y=\"0\"/></Scenario>",
+                                "a.xml", d));
+  EXPECT_EQ(bt::formatAll(d),
+            "a.xml:1: /Scenario/Agreement: unknown attribute hops (expected flooding)\n"
+            "a.xml:1: /Scenario/Agreement: missing attribute flooding\n");
 }
 
 TEST(Scenario, ErrorsNameFileLineAndElement) {
@@ -112,15 +158,17 @@ TEST(Scenario, ErrorsNameFileLineAndElement) {
             "unknown_parts.xml:1: /Scenario: unknown attribute seeds (expected name, seed)\n"
             "unknown_parts.xml:2: /Scenario/Arena: unknown attribute hieght (expected width, height)\n"
             "unknown_parts.xml:3: /Scenario/Robot: unknown element <Robot> (expected <Arena>, <Nest>, <Robots>, "
-            "<Times> or <Load>)\n");
+            "<Times>, <Agreement> or <Load>)\n");
 }
 
 TEST(Scenario, GeometryErrors) {
   bt::Diagnostics d;
-  const auto s = readScenarioText("<Scenario><Load porters=\"5\" x=\"0\" y=\"0\"/></Scenario>", "p.xml", d);
+  const auto s = readScenarioText(
+      "<Scenario><Load porters=\"9\" x=\"0\" y=\"0\"/><Load porters=\"1\" x=\"0\" y=\"0\"/></Scenario>", "p.xml", d);
   EXPECT_FALSE(s);
-  ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0].format(), "p.xml:1: /Scenario/Load[1]: porters must be 2, 3 or 4, got 5");
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].format(), "p.xml:1: /Scenario/Load[1]: porters must be 2 to 8, got 9");
+  EXPECT_EQ(d[1].format(), "p.xml:1: /Scenario/Load[2]: porters must be 2 to 8, got 1");
   EXPECT_EQ(errorsOf("overlapping_loads.xml"),
             "overlapping_loads.xml:4: /Scenario/Load[2]: the load overlaps load 1\n"
             "overlapping_loads.xml:5: /Scenario/Load[3]: the load does not fit inside the arena at this pose\n");
@@ -147,6 +195,58 @@ TEST(Scenario, NotXmlOrNoFile) {
   EXPECT_EQ(d[0].file, "/nonexistent/scenario.xml");
 }
 
+// Shoelace area of a counter-clockwise polygon.
+double area(const std::vector<bt::Vec2>& polygon) {
+  double a = 0;
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    const bt::Vec2 p = polygon[k], q = polygon[(k + 1) % polygon.size()];
+    a += (p.x * q.y - q.x * p.y) / 2;
+  }
+  return a;
+}
+// Signed distance of p from the line through edge k of a counter-clockwise polygon (inside > 0).
+double inside(const std::vector<bt::Vec2>& polygon, std::size_t k, bt::Vec2 p) {
+  const bt::Vec2 a = polygon[k], e = polygon[(k + 1) % polygon.size()] - a;
+  return (e.x * (p.y - a.y) - e.y * (p.x - a.x)) / e.length();
+}
+
+TEST(LoadGeometry, FramesOfFiveToEightPorters) {
+  for (int n = 5; n <= 8; ++n) {
+    const LoadGeometry g = loadGeometry(n);
+    EXPECT_NEAR(g.mass_kg, 2.0 * n - 1.0, 1e-12);
+    ASSERT_EQ(g.outline.size(), static_cast<std::size_t>(n));
+    ASSERT_EQ(g.hole.size(), static_cast<std::size_t>(n));
+    ASSERT_EQ(g.parts.size(), static_cast<std::size_t>(n));
+    // The pieces (each convex, counter-clockwise) cover the frame exactly: outline − hole.
+    double pieces = 0;
+    for (const auto& part : g.parts) {
+      EXPECT_GT(area(part), 0.0) << n;
+      pieces += area(part);
+    }
+    EXPECT_NEAR(pieces, area(g.outline) - area(g.hole), 1e-12) << n;
+    EXPECT_NEAR(pieces * 9.0, 2.0 * n - 1.0, 1e-12) << n;
+    EXPECT_NEAR(g.area_m2 * 9.0, 2.0 * n - 1.0, 1e-12) << n;
+    for (int k = 0; k < n; ++k)
+      EXPECT_NEAR((g.lifting_points[k] - g.lifting_points[(k + 1) % n]).length(), 0.65, 1e-12) << n;
+    // Every lifting point lies on the frame, at least 0.11 m from its outer and inner edges.
+    // (Outside the convex hole by at least the largest distance beyond one of its edge lines.)
+    for (const bt::Vec2& p : g.lifting_points) {
+      double outsideHole = -1.0;
+      for (std::size_t k = 0; k < g.outline.size(); ++k) {
+        EXPECT_GT(inside(g.outline, k, p), 0.11) << n;
+        outsideHole = std::max(outsideHole, -inside(g.hole, k, p));
+      }
+      EXPECT_GT(outsideHole, 0.11) << n;
+    }
+    EXPECT_NEAR(g.circumradius_m, g.outline[0].length(), 1e-12);
+  }
+  // 8 porters: points on a circle of 0.849 m, the frame's vertices at 0.676 m and 1.023 m.
+  const LoadGeometry eight = loadGeometry(8);
+  EXPECT_NEAR(eight.lifting_points[0].length(), 0.65 / (2 * std::sin(3.141592653589793 / 8)), 1e-12);
+  EXPECT_NEAR(eight.outline[0].length(), 1.0228, 1e-4);
+  EXPECT_NEAR(eight.hole[0].length(), 0.6758, 1e-4);
+}
+
 TEST(LoadGeometry, MassesSpacingAndShapes) {
   for (int n = 2; n <= 4; ++n) {
     const LoadGeometry g = loadGeometry(n);
@@ -159,6 +259,9 @@ TEST(LoadGeometry, MassesSpacingAndShapes) {
       area += (a.x * b.y - b.x * a.y) / 2;
     }
     EXPECT_NEAR(area * 9.0, 2.0 * n - 1.0, 1e-12) << n;
+    EXPECT_TRUE(g.hole.empty());
+    ASSERT_EQ(g.parts.size(), 1u);
+    EXPECT_EQ(g.parts[0], g.outline);
     ASSERT_EQ(g.lifting_points.size(), static_cast<std::size_t>(n));
     for (int k = 0; k < n; ++k) {
       const bt::Vec2 d = g.lifting_points[k] - g.lifting_points[(k + 1) % n];
