@@ -75,6 +75,15 @@ TEST(GoldenOutput, SimulateJsonOnOneLoad) {
   EXPECT_EQ(got, want) << firstDifference(want, got);
 }
 
+TEST(GoldenOutput, SimulateJsonOnTheMixedScenarioAsBeforeBigLoads) {
+  // Made by commit 321a55f, before issue 15 (5- to 8-porter loads, flooded agreement): the
+  // 3- and 4-porter loads still agree by SPEC §8's direct rule, bit for bit.
+  const std::string want = slurp(kGolden / "simulate_mixed.json");
+  const std::string got =
+      run("simulate examples/controllers/transport.xml --scenario examples/scenarios/mixed.xml --runs 5 --json");
+  EXPECT_EQ(got, want) << firstDifference(want, got);
+}
+
 /// The data the replay page embeds, between its <script id="trace-data"> tags.
 std::pair<std::string, std::string> splitPage(const std::string& html) {
   const std::string open = "<script id=\"trace-data\" type=\"application/json\">";

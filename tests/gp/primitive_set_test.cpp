@@ -129,6 +129,18 @@ TEST(PrimitiveSetTest, OptionalBehavioursMayBeListed) {
   EXPECT_EQ(set->entries(ArgType::VectorRead).back(), "vrecr");
 }
 
+TEST(PrimitiveSetTest, TheGroupShareIsAnEntryOnlyWhenListed) {
+  // sg (issue 15) is not in the thesis' entries, so existing configurations draw as before.
+  gp::PrimitiveSelection sel = gp::thesisConfig().primitives;
+  EXPECT_EQ(std::count(sel.entries.begin(), sel.entries.end(), "sg"), 0);
+  sel.entries.push_back("sg");
+  bt::Diagnostics out;
+  const auto set = gp::PrimitiveSet::make(sel, library(), out);
+  ASSERT_TRUE(set) << bt::formatAll(out);
+  EXPECT_EQ(set->entries(ArgType::ScalarRead).back(), "sg");
+  EXPECT_EQ(std::count(set->entries(ArgType::ScalarWrite).begin(), set->entries(ArgType::ScalarWrite).end(), "sg"), 0);
+}
+
 TEST(PrimitiveSetTest, ReportsEveryProblemOfASelection) {
   gp::PrimitiveSelection sel;
   sel.functions = {"Sequence", "Mulav", "Parallel", "Sequence"};

@@ -96,6 +96,19 @@ TEST(IfprobTest, ReadsTheScalarAtEachTick) {
   for (int n = 0; n < 200; ++n) ASSERT_EQ(t.tick(), Status::Failure);
 }
 
+TEST(IfprobTest, ReadsTheGroupShare) {
+  // sg (issue 15) in [0, 1]: Ifprob {sg} 15.875 0.875 succeeds with p = 1/(1 + e^{15.875 (0.875 − sg)}).
+  RobotTree t(8);
+  t.root("Ifprob", {"{sg}", "15.875", "0.875"});
+  t.scalar(kSg) = 0.0;  // p = 9e-7
+  for (int n = 0; n < 200; ++n) ASSERT_EQ(t.tick(), Status::Failure);
+  t.scalar(kSg) = 1.0;  // p = 0.879
+  int successes = 0;
+  for (int n = 0; n < 200; ++n) successes += t.tick() == Status::Success ? 1 : 0;
+  EXPECT_GT(successes, 150);
+  EXPECT_LT(successes, 200);
+}
+
 // ---------------------------------------------------------------- Ifsect
 
 Status ifsect(Vec2 v, int i, int j) {

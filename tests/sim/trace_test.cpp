@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sim/evaluation.h"
+#include "sim/load_geometry.h"
 #include "sim/number_format.h"
 #include "sim/trace.h"
 #include "sim/world.h"
@@ -67,6 +68,32 @@ TEST(Trace, LinesOfAShortRun) {
   EXPECT_TRUE(parsed->steps[2].control);
   ASSERT_TRUE(parsed->summary);
   EXPECT_NEAR(parsed->summary->fitness, e.fitness, 1e-4);
+}
+
+TEST(Trace, AFrameLoadHasItsHoleInTheHeader) {
+  // A 5-porter frame: "hole" after the lifting points; solid loads have none (above).
+  Scenario s = testing::arenaWith({{5, 0.0, 0.0, 0.0}});
+  s.robots = 1;
+  s.t_explore_s = 0.0;
+  s.t_sim_s = 0.1;
+  const auto explore = testing::TreeFactory::fromText(testing::kExplorationXml);
+  JsonLinesTrace trace;
+  evaluate(s, explore.factory(), explore.factory(), 3, &trace);
+  const std::string header = lines(trace.text())[0];
+  const std::size_t hole = header.find("],\"hole\":[[");
+  ASSERT_NE(hole, std::string::npos) << header;
+  EXPECT_GT(hole, header.find("\"lifting_points\""));
+  bt::Diagnostics d;
+  const auto parsed = viz::parseTrace(trace.text(), "trace.jsonl", d);
+  ASSERT_TRUE(parsed) << bt::formatAll(d);
+  const viz::TraceLoad& load = parsed->header.loads[0];
+  const LoadGeometry g = loadGeometry(5);
+  ASSERT_EQ(load.hole.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_NEAR(load.hole[k].x, g.hole[k].x, 5e-5);
+    EXPECT_NEAR(load.hole[k].y, g.hole[k].y, 5e-5);
+    EXPECT_NEAR(load.outline[k].x, g.outline[k].x, 5e-5);
+  }
 }
 
 TEST(Trace, StepLinesCarryTheRobotState) {

@@ -130,6 +130,17 @@ TEST(SceneSvg, DrawsLoadsWithOutlineLiftingPointsAndState) {
   EXPECT_EQ(attribute(firstTag(groupWithId(sceneSvg(fixture, 0, true), "load-2"), "polygon"), "stroke"), "#ff7f0e");
 }
 
+TEST(SceneSvg, DrawsAFrameLoadAsOnePolygonWithAHole) {
+  // Around the outline, across to the hole, round it the other way, back: filled even-odd.
+  Trace trace = minimal();
+  trace.header.loads[0].outline = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  trace.header.loads[0].hole = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+  const std::string polygon = firstTag(groupWithId(sceneSvg(trace, 0, true), "load-1"), "polygon");
+  EXPECT_EQ(attribute(polygon, "points"), "-100,100 100,100 100,-100 -100,-100 -100,100 -50,50 -50,-50 50,-50 50,50 -50,50");
+  EXPECT_EQ(attribute(polygon, "fill-rule"), "evenodd");
+  EXPECT_EQ(attribute(firstTag(groupWithId(sceneSvg(minimal(), 0, true), "load-1"), "polygon"), "fill-rule"), "");
+}
+
 TEST(SceneSvg, HasTitleLegendAndSummaryAndIsWellFormed) {
   Trace trace = minimal();
   trace.header.scenario = "a<b & \"c\"";

@@ -167,6 +167,8 @@ TEST(TraceReader, ExplainsWhatIsWrongInTheHeader) {
   EXPECT_EQ(firstError(replaced("\"r_nest\":1.0,", "")), "t.trace:1: r_nest: missing");
   EXPECT_EQ(firstError(replaced("\"control_period\":0.1", "\"control_period\":0")),
             "t.trace:1: control_period: must be > 0");
+  EXPECT_EQ(firstError(replaced("\"lifting_points\":", "\"hole\":[[0,0],[1,0]],\"lifting_points\":")),
+            "t.trace:1: loads[0].hole: needs at least 3 points");
   // A broken header stops the reading: the step lines cannot be checked without it.
   bt::Diagnostics diagnostics;
   EXPECT_FALSE(parseTrace("{\"type\":\"header\"\n{]\n", "t.trace", diagnostics).has_value());
