@@ -256,7 +256,8 @@ void World::communicate() {
   const std::size_t n = robots_.size();
   // Robots of loads that agree by flooding are decided by agreeByFlooding; the rest by the
   // direct rule below (SPEC §8). No robot of one kind ever shares a group with the other.
-  std::vector<unsigned char> flooded(n, 0);
+  std::vector<unsigned char>& flooded = flooded_;
+  flooded.assign(n, 0);
   if (anyFloodedLoad_)
     for (std::size_t i = 0; i < n; ++i) flooded[i] = agreesByFlooding(i) ? 1 : 0;
 

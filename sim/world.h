@@ -164,6 +164,7 @@ class World {
   std::vector<unsigned char> heard_;  // N x N: message of the previous step received
   std::vector<b2Fixture*> candidates_;  // scratch for the ray casts
   FloodedAgreement agreement_{0};
+  std::vector<unsigned char> flooded_;  // per robot, this step: agrees by flooding
   bool anyFloodedLoad_ = false;
   long steps_ = 0;        // control steps done (physics() counts them)
   long scoreStart_ = 0;   // steps_ when the scoring began
