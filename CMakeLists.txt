@@ -19,6 +19,14 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# Optional: an MPI (Debian: libopenmpi-dev openmpi-bin) gives `mpirun -n K swarmbt evolve`.
+find_package(MPI COMPONENTS CXX QUIET)
+option(SWARMBT_WITH_MPI "Build the MPI evaluation farm when an MPI is found" ON)
+set(SWARMBT_MPI OFF)
+if(SWARMBT_WITH_MPI AND MPI_CXX_FOUND)
+  set(SWARMBT_MPI ON)
+endif()
+message(STATUS "swarmbt: MPI evaluation farm ${SWARMBT_MPI}")
 
 include(cmake/install.cmake)  # swarmbt_public(): the installed targets and headers
 

@@ -13,6 +13,8 @@
 
 #include "app/command.h"
 #include "app/common.h"
+#include "app/mpi_farm.h"
+#include "app/simulator_fitness.h"
 #include "bt/file_io.h"
 #include "gp/config.h"
 #include "gp/primitive_set.h"
@@ -34,6 +36,7 @@ struct EvolveOptions {
   std::optional<std::uint64_t> seed;
   bool resume = false;
   std::vector<std::string> libraries;
+  double mpi_timeout_s = 600;  ///< under MPI: a rank holding work this long without answering is an error
 };
 
 std::string fixed(double v, int decimals = 3) {
@@ -150,7 +153,7 @@ std::pair<std::string, std::string> firstDifference(const std::string& a, const 
   return {};
 }
 
-int runEvolve(const EvolveOptions& o) {
+int runEvolve(const EvolveOptions& o, [[maybe_unused]] MpiSession* mpi) {
   const fs::path dir(o.out);
   const fs::path savedConfig = dir / "config.xml";
   const std::string configName = o.config.empty() ? "the default configuration" : o.config;
@@ -206,25 +209,26 @@ int runEvolve(const EvolveOptions& o) {
   bt::Diagnostics problems;
 
   // The fitness: the simulator with every robot running the framed genome.
-  const auto exploration = xml::Controller::exploration(problems, library);
-  if (!exploration) {
+  const auto simulated = simulatorFitness(scenario, library, config.objective, problems);
+  if (!simulated) {
     printDiagnostics(problems);
     return fail("the behaviour library has no usable Exploration behaviour");
   }
-  const sim::ControllerFactory explore = exploration->factory();
-  const auto sharedScenario = std::make_shared<const sim::Scenario>(scenario);
-  const bool task = config.objective == "task";
-  const gp::FitnessFunction fitness = [sharedScenario, explore, library, task](const tinyxml2::XMLElement& controller,
-                                                                               std::uint64_t seed) {
-    // Every genome the GP makes builds (tests/gp check this).
-    const sim::Evaluation e = sim::evaluate(*sharedScenario, explore, xml::elementFactory(controller, library), seed);
-    const double delivered = static_cast<double>(e.delivered);
-    // The task objective lies in [0, 1] already: it is its own normalised form.
-    return task ? gp::FitnessResult{e.task, e.task, delivered} : gp::FitnessResult{e.fitness, e.normalised, delivered};
-  };
+  const gp::FitnessFunction& fitness = *simulated;
 
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const unsigned threads = config.threads > 0 ? static_cast<unsigned>(config.threads) : hardware;
+#ifdef SWARMBT_WITH_MPI
+  // Under MPI the other ranks get what they need to simulate, and simulations go to the farm.
+  std::optional<MpiFarm> farm;
+  if (mpi) {
+    FarmSetup setup{sim::writeScenarioText(scenario), config.objective, config.libraries};
+    broadcastSetup(setup, *mpi);
+    farm.emplace(*mpi, fitness, static_cast<int>(threads), o.mpi_timeout_s);
+    std::cerr << "evolve: MPI: " << mpi->size() << " ranks (rank 0 runs the GP and " << threads
+              << " simulation thread" << (threads == 1 ? "" : "s") << ")\n";
+  }
+#endif
   std::cerr << "evolve: " << o.out << ": " << config.generations
             << (config.generations == 1 ? " generation of " : " generations of ") << config.population
             << ", " << config.evals << " simulations each (" << duration(scenario.t_explore_s) << " + "
@@ -244,6 +248,9 @@ int runEvolve(const EvolveOptions& o) {
   settings.fitness = fitness;
   settings.out_dir = o.out;
   settings.resume = o.resume;
+#ifdef SWARMBT_WITH_MPI
+  if (farm) settings.farm = &*farm;
+#endif
   settings.on_generation = [&](const gp::GenerationSummary& s) {
     ++done;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -260,9 +267,18 @@ int runEvolve(const EvolveOptions& o) {
               << fixed(s.parsimony_c, 4) << "  sims " << s.evaluations + s.validation_evaluations << "  "
               << fixed(perGeneration, 1) << " s/generation"
               << (left > 0 ? ", about " + duration(perGeneration * left) + " left" : "") << "\n";
+#ifdef SWARMBT_WITH_MPI
+    if (farm)
+      std::cerr << "evolve: MPI: " << mpi->size() << " ranks, " << fixed(farm->last().simulations / farm->last().seconds, 1)
+                << " simulations/s in the last evaluation (" << farm->last().remote << " of " << farm->last().simulations
+                << " on other ranks, " << fixed(farm->last().bytes / 1024.0, 1) << " KiB of messages)\n";
+#endif
     return true;
   };
   const gp::RunOutcome outcome = gp::runEvolution(settings);
+#ifdef SWARMBT_WITH_MPI
+  if (farm) farm->stop();
+#endif
   if (!outcome.ok) return fail(outcome.error);
   if (outcome.budget_reached) {
     std::cerr << "evolve: " << o.out << " is complete: another generation could take it past its budget of "
@@ -308,7 +324,14 @@ const bool kRegistered = registerCommand(
        sub.footer("Each generation is evaluated, then DIR/population/gen-NNNN.xml, DIR/best.xml (framed: "
                   "check, simulate and groot take it as it is), DIR/generations.csv and DIR/state.xml are "
                   "written atomically. See docs/evolution.md.");
-       return [o] { return runEvolve(*o); };
+       sub.add_option("--mpi-timeout", o->mpi_timeout_s,
+                      "Under MPI: seconds a rank may hold simulations without answering before the run stops "
+                      "with an error (default 600)")
+           ->check(CLI::Range(1.0, 1e6));
+       return [o] {
+         if (!launchedByMpi()) return runEvolve(*o, nullptr);
+         return runAsMpiRank("evolve", [o](MpiSession* mpi) { return runEvolve(*o, mpi); }, o->threads.value_or(0), o->out);
+       };
      }});
 
 }  // namespace

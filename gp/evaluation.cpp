@@ -10,6 +10,7 @@
 
 #include "bt/random.h"
 #include "gp/frame.h"
+#include "gp/simulation_farm.h"
 
 namespace swarmbt::gp {
 
@@ -27,7 +28,8 @@ std::vector<std::uint64_t> evaluationSeeds(std::uint64_t master_seed, int genera
 
 std::uint64_t evaluatePopulation(std::vector<Individual>& population, const FitnessFunction& fitness,
                                  std::span<const std::uint64_t> seeds, int threads,
-                                 const xml::BehaviourLibrary& library, std::vector<std::vector<double>>* per_seed) {
+                                 const xml::BehaviourLibrary& library, std::vector<std::vector<double>>* per_seed,
+                                 SimulationFarm* farm) {
   // Distinct genomes, each framed in a document of its own that lives through the evaluation.
   std::map<std::string, std::size_t> byText;
   std::vector<std::size_t> unique_of(population.size());
@@ -42,6 +44,19 @@ std::uint64_t evaluatePopulation(std::vector<Individual>& population, const Fitn
   }
   const std::size_t tasks = framed.size() * seeds.size();
   std::vector<FitnessResult> results(tasks);
+  if (farm) {
+    std::vector<std::string> texts;
+    for (const auto& doc : framed) {
+      tinyxml2::XMLPrinter printer(nullptr, true);
+      doc->Print(&printer);
+      texts.emplace_back(printer.CStr());
+    }
+    results = farm->evaluate(texts, seeds);
+    if (results.size() != tasks) throw std::runtime_error("the simulation farm returned a wrong number of results");
+    for (const FitnessResult& r : results)
+      if (!std::isfinite(r.fitness) || !std::isfinite(r.normalised))
+        throw std::runtime_error("the fitness function returned a non-finite value");
+  }
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
@@ -64,7 +79,9 @@ std::uint64_t evaluatePopulation(std::vector<Individual>& population, const Fitn
   };
   unsigned count = threads > 0 ? static_cast<unsigned>(threads) : std::max(1u, std::thread::hardware_concurrency());
   count = static_cast<unsigned>(std::min<std::size_t>(count, std::max<std::size_t>(tasks, 1)));
-  if (count <= 1) {
+  if (farm) {
+    // Done above.
+  } else if (count <= 1) {
     work();
   } else {
     std::vector<std::thread> pool;

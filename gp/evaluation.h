@@ -36,6 +36,8 @@ struct Individual {
   int depth = 0;            ///< edges of the evolved subtree
 };
 
+class SimulationFarm;  // gp/simulation_farm.h
+
 /// The seeds of generation g's evaluations: the same n_evals seeds for every individual of
 /// that generation, derived from the master seed and g alone.
 std::vector<std::uint64_t> evaluationSeeds(std::uint64_t master_seed, int generation, int evals);
@@ -47,9 +49,12 @@ std::vector<std::uint64_t> evaluationSeeds(std::uint64_t master_seed, int genera
 /// made. An exception thrown by the fitness function, or a non-finite fitness, is rethrown /
 /// thrown (std::runtime_error) after all threads have stopped.
 /// `per_seed` (optional) gets, for every individual, its fitness on each seed in seed order.
+/// With a `farm` the simulations run there instead of on `threads` threads (and `fitness` is
+/// not called); the results are the same.
 std::uint64_t evaluatePopulation(std::vector<Individual>& population, const FitnessFunction& fitness,
                                  std::span<const std::uint64_t> seeds, int threads,
                                  const xml::BehaviourLibrary& library,
-                                 std::vector<std::vector<double>>* per_seed = nullptr);
+                                 std::vector<std::vector<double>>* per_seed = nullptr,
+                                 SimulationFarm* farm = nullptr);
 
 }  // namespace swarmbt::gp

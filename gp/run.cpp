@@ -363,7 +363,7 @@ RunOutcome runEvolution(const RunSettings& s) {
       if (validating && overlaps(seeds, validation_seeds))
         return fail("generation " + std::to_string(g) + "'s evaluation seeds include a validation seed; "
                     "choose another --seed");
-      st.evaluations += evaluatePopulation(population, s.fitness, seeds, config.threads, library);
+      st.evaluations += evaluatePopulation(population, s.fitness, seeds, config.threads, library, nullptr, s.farm);
 
       GenerationSummary sum;
       sum.generation = g;
@@ -400,7 +400,7 @@ RunOutcome runEvolution(const RunSettings& s) {
         if (g == 0 && config.seed_tree) always.push_back(0);
         const auto candidates = validationCandidates(population, config.validation_top, always, library);
         st.validation_evaluations +=
-            validate(population, candidates, st.validated, s.fitness, validation_seeds, config.threads, library);
+            validate(population, candidates, st.validated, s.fitness, validation_seeds, config.threads, library, s.farm);
         for (std::size_t i : candidates) {
           const Validated& v = st.validated.at(population[i].genome.text(library));
           // A seed tree is a controller known to work: in a seeded run best.xml changes only

@@ -78,6 +78,8 @@ struct RunSettings {
   /// Called after every generation, once its files are written; false stops the run there
   /// (it can be resumed later).
   std::function<bool(const GenerationSummary&)> on_generation;
+  /// Where the simulations run (an MPI farm); null: config.threads threads of this process.
+  SimulationFarm* farm = nullptr;
 };
 
 struct RunOutcome {

@@ -57,7 +57,8 @@ std::vector<std::size_t> validationCandidates(const std::vector<Individual>& eva
 
 std::uint64_t validate(const std::vector<Individual>& evaluated, std::span<const std::size_t> candidates,
                        ValidationRecord& record, const FitnessFunction& fitness,
-                       std::span<const std::uint64_t> seeds, int threads, const xml::BehaviourLibrary& library) {
+                       std::span<const std::uint64_t> seeds, int threads, const xml::BehaviourLibrary& library,
+                       SimulationFarm* farm) {
   std::vector<Individual> pending;
   std::set<std::string> queued;
   for (std::size_t i : candidates) {
@@ -66,7 +67,7 @@ std::uint64_t validate(const std::vector<Individual>& evaluated, std::span<const
   }
   if (pending.empty()) return 0;
   std::vector<std::vector<double>> perSeed;
-  const std::uint64_t runs = evaluatePopulation(pending, fitness, seeds, threads, library, &perSeed);
+  const std::uint64_t runs = evaluatePopulation(pending, fitness, seeds, threads, library, &perSeed, farm);
   for (std::size_t i = 0; i < pending.size(); ++i)
     record.emplace(pending[i].genome.text(library),
                    Validated{pending[i].fitness, pending[i].normalised, pending[i].delivered, std::move(perSeed[i])});

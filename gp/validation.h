@@ -54,6 +54,7 @@ std::vector<std::size_t> validationCandidates(const std::vector<Individual>& eva
 /// parallel, as evaluatePopulation) and adds them to it. Returns the simulations run.
 std::uint64_t validate(const std::vector<Individual>& evaluated, std::span<const std::size_t> candidates,
                        ValidationRecord& record, const FitnessFunction& fitness,
-                       std::span<const std::uint64_t> seeds, int threads, const xml::BehaviourLibrary& library);
+                       std::span<const std::uint64_t> seeds, int threads, const xml::BehaviourLibrary& library,
+                       SimulationFarm* farm = nullptr);
 
 }  // namespace swarmbt::gp

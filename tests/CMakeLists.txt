@@ -3,6 +3,9 @@
 # command-line program through SWARMBT_EXE.
 include(GoogleTest)
 set(SWARMBT_TEST_MODULES bt nodes xml groot sim gp viz app api)
+if(SWARMBT_MPI)
+  list(APPEND SWARMBT_TEST_MODULES mpi)  # `mpirun -n 3 swarmbt evolve`: built only with MPI
+endif()
 foreach(module ${SWARMBT_TEST_MODULES})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT sources)
@@ -20,6 +23,9 @@ foreach(module ${SWARMBT_TEST_MODULES})
   target_compile_definitions(${target} PRIVATE SWARMBT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                SWARMBT_EXE="$<TARGET_FILE:swarmbt>")
   add_dependencies(${target} swarmbt)
+  if(module STREQUAL "mpi")
+    target_compile_definitions(${target} PRIVATE SWARMBT_MPIRUN="${MPIEXEC_EXECUTABLE}")
+  endif()
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 

@@ -1,0 +1,174 @@
+// `mpirun -n K swarmbt evolve` (issue 13, docs/cluster.md) on localhost with the tiny scenario
+// of tests/data/gp/tiny.xml: the same run as one process whatever K and the threads per rank,
+// --resume across rank counts, a killed worker and a hung worker. Built only with MPI.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "tests/gp/gp_fixture.h"
+
+extern char** environ;
+
+namespace swarmbt {
+namespace {
+
+namespace fs = std::filesystem;
+using test_support::freshDir;
+using test_support::readFile;
+
+const std::string kExe = SWARMBT_EXE;
+const std::string kMpirun = SWARMBT_MPIRUN;
+const std::string kTiny = std::string(SWARMBT_SOURCE_DIR) + "/tests/data/gp/tiny.xml";
+
+std::vector<std::string> mpirun(int ranks) {
+  return {kMpirun, "--allow-run-as-root", "--oversubscribe", "-n", std::to_string(ranks), kExe};
+}
+
+/// Runs a command line; its exit status (−1 if it did not exit).
+int run(std::vector<std::string> args, const fs::path& err = "/dev/null") {
+  std::string command;
+  for (const auto& a : args) command += "'" + a + "' ";
+  command += ">/dev/null 2>'" + err.string() + "'";
+  const int raw = std::system(command.c_str());
+  return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+void expectSameRun(const fs::path& a, const fs::path& b, int generations) {
+  EXPECT_EQ(test_support::withoutSecondsColumn(readFile(a / "generations.csv")),
+            test_support::withoutSecondsColumn(readFile(b / "generations.csv")));
+  EXPECT_EQ(readFile(a / "best.xml"), readFile(b / "best.xml"));
+  for (int g = 0; g < generations; ++g) {
+    char name[64];
+    std::snprintf(name, sizeof name, "population/gen-%04d.xml", g);
+    EXPECT_EQ(readFile(a / name), readFile(b / name)) << name;
+  }
+}
+
+std::vector<std::string> evolve(const fs::path& out, int generations, int threads) {
+  return {"evolve", "--config", kTiny, "--out", out.string(), "--generations", std::to_string(generations),
+          "--threads", std::to_string(threads)};
+}
+
+TEST(MpiEvolve, AnyRankCountGivesTheOneProcessRun) {
+  const fs::path local = freshDir("mpi_local"), three = freshDir("mpi_three"), two = freshDir("mpi_two");
+  ASSERT_EQ(run(std::vector<std::string>{kExe} + evolve(local, 6, 1)), 0);
+  const fs::path err = three / "../mpi_three.err";
+  ASSERT_EQ(run(mpirun(3) + evolve(three, 6, 1), err), 0) << readFile(err);
+  ASSERT_EQ(run(mpirun(2) + evolve(two, 6, 2)), 0);
+  expectSameRun(local, three, 6);
+  expectSameRun(local, two, 6);
+  // Progress names the ranks and the simulations per second.
+  EXPECT_NE(readFile(err).find("evolve: MPI: 3 ranks, "), std::string::npos) << readFile(err);
+  EXPECT_NE(readFile(err).find(" simulations/s in the last evaluation ("), std::string::npos);
+}
+
+TEST(MpiEvolve, ResumeContinuesWithAnotherRankCount) {
+  const fs::path local = freshDir("mpi_resume_local"), split = freshDir("mpi_resume_split");
+  ASSERT_EQ(run(std::vector<std::string>{kExe} + evolve(local, 6, 1)), 0);
+  ASSERT_EQ(run(mpirun(2) + evolve(split, 3, 1)), 0);
+  ASSERT_EQ(run(mpirun(3) + std::vector<std::string>{"evolve", "--out", split.string(), "--resume", "--generations", "6"}), 0);
+  expectSameRun(local, split, 6);
+}
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& err) {
+  std::vector<std::string> all = args;
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, all[0].c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+/// The pid of the swarmbt process of MPI rank `rank` writing to `out` (−1: none yet).
+pid_t rankProcess(int rank, const fs::path& out) {
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string cmdline = readFile(entry.path() / "cmdline"), env = readFile(entry.path() / "environ");
+    if (cmdline.find(out.string()) == std::string::npos || cmdline.find(kMpirun) != std::string::npos) continue;
+    if (env.find(std::string("OMPI_COMM_WORLD_RANK=") + std::to_string(rank) + '\0') != std::string::npos)
+      return static_cast<pid_t>(std::stoi(name));
+  }
+  return -1;
+}
+
+int lines(const fs::path& file) {
+  const std::string text = readFile(file);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+TEST(MpiEvolve, AKilledWorkerIsReportedAndResumeFinishesTheRun) {
+  const int generations = 150;
+  const fs::path local = freshDir("mpi_kill_local"), killed = freshDir("mpi_kill");
+  const fs::path err = killed.string() + ".err";
+  ASSERT_EQ(run(std::vector<std::string>{kExe} + evolve(local, generations, 1)), 0);
+  const pid_t job = spawn(mpirun(3) + evolve(killed, generations, 1), err);
+  ASSERT_GT(job, 0);
+  pid_t worker = -1;
+  for (int k = 0; k < 600 && (worker < 0 || lines(killed / "generations.csv") < 10); ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (worker < 0) worker = rankProcess(1, killed);
+  }
+  ASSERT_GT(worker, 0);
+  ASSERT_LT(lines(killed / "generations.csv"), generations + 1) << "the run ended before the kill";
+  ::kill(worker, SIGKILL);
+  int status = 0;
+  ASSERT_EQ(::waitpid(job, &status, 0), job);
+  EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_NE(readFile(err).find("swarmbt evolve: the MPI job was stopped (a rank died, or the launcher was interrupted); "
+                               "every finished generation is saved in " +
+                               killed.string() + ": continue with --resume"),
+            std::string::npos)
+      << readFile(err);
+  ASSERT_EQ(run({kExe, "evolve", "--out", killed.string(), "--resume", "--threads", "2"}), 0);
+  expectSameRun(local, killed, generations);
+}
+
+TEST(MpiEvolve, AHungWorkerIsReportedByRankZero) {
+  const fs::path hung = freshDir("mpi_hung");
+  const fs::path err = hung.string() + ".err";
+  const pid_t job = spawn(mpirun(3) + evolve(hung, 400, 1) + std::vector<std::string>{"--mpi-timeout", "1"}, err);
+  ASSERT_GT(job, 0);
+  pid_t worker = -1;
+  for (int k = 0; k < 600 && (worker < 0 || lines(hung / "generations.csv") < 5); ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (worker < 0) worker = rankProcess(2, hung);
+  }
+  ASSERT_GT(worker, 0);
+  ::kill(worker, SIGSTOP);  // alive, but never answers again
+  const std::string want = "swarmbt evolve: MPI rank 2 has not answered for 1 s";
+  for (int k = 0; k < 500 && readFile(err).find(want) == std::string::npos; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_NE(readFile(err).find(want), std::string::npos) << readFile(err);
+  EXPECT_NE(readFile(err).find("the finished generations are saved: continue with --resume"), std::string::npos);
+  ::kill(worker, SIGKILL);
+  ::kill(worker, SIGCONT);
+  ::kill(job, SIGKILL);  // Open MPI's launcher may wait for the stopped process
+  int status = 0;
+  ::waitpid(job, &status, 0);
+}
+
+}  // namespace
+}  // namespace swarmbt
