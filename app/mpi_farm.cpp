@@ -75,6 +75,16 @@ Job unpackJob(const std::vector<char>& bytes) {
   return job;
 }
 
+// MPI_Probe without the busy wait of Open MPI's blocking calls: a waiting rank sleeps, so it
+// leaves its core to the simulations of the ranks that share it.
+void waitFor(int source, int tag, MPI_Status& status) {
+  for (int flag = 0;;) {
+    MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &status);
+    if (flag) return;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
 void broadcastBytes(std::vector<char>& bytes, int root) {
   std::int64_t n = static_cast<std::int64_t>(bytes.size());
   MPI_Bcast(&n, 1, MPI_INT64_T, root, MPI_COMM_WORLD);
@@ -247,7 +257,7 @@ void serveSimulations(const MpiSession&, const gp::FitnessFunction& fitness, int
   std::vector<char> bytes;
   for (;;) {
     MPI_Status probe;
-    MPI_Probe(0, kJob, MPI_COMM_WORLD, &probe);
+    waitFor(0, kJob, probe);
     int size = 0;
     MPI_Get_count(&probe, MPI_CHAR, &size);
     bytes.resize(static_cast<std::size_t>(size));
@@ -261,7 +271,7 @@ void serveSimulations(const MpiSession&, const gp::FitnessFunction& fitness, int
     for (;;) {
       MPI_Send(message.data(), static_cast<int>(message.size()), MPI_DOUBLE, 0, kResults, MPI_COMM_WORLD);
       MPI_Status status;
-      MPI_Probe(0, kTasks, MPI_COMM_WORLD, &status);
+      waitFor(0, kTasks, status);
       int count = 0;
       MPI_Get_count(&status, MPI_INT64_T, &count);
       tasks.resize(static_cast<std::size_t>(count));
