@@ -3,7 +3,7 @@ file(GLOB SWARMBT_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.c
 add_executable(swarmbt main.cpp common.cpp mpi_launch.cpp simulator_fitness.cpp ${SWARMBT_COMMANDS})
 # The MPI evaluation farm (docs/cluster.md), when an MPI is found; everything else works without.
 if(SWARMBT_MPI)
-  target_sources(swarmbt PRIVATE mpi_farm.cpp)
+  target_sources(swarmbt PRIVATE mpi_farm.cpp evaluation_bytes.cpp)
   target_compile_definitions(swarmbt PRIVATE SWARMBT_WITH_MPI)
   target_link_libraries(swarmbt PRIVATE MPI::MPI_CXX)
 endif()

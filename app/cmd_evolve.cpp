@@ -269,8 +269,8 @@ int runEvolve(const EvolveOptions& o, [[maybe_unused]] MpiSession* mpi) {
               << (left > 0 ? ", about " + duration(perGeneration * left) + " left" : "") << "\n";
 #ifdef SWARMBT_WITH_MPI
     if (farm)
-      std::cerr << "evolve: MPI: " << mpi->size() << " ranks, " << fixed(farm->last().simulations / farm->last().seconds, 1)
-                << " simulations/s in the last evaluation (" << farm->last().remote << " of " << farm->last().simulations
+      std::cerr << "evolve: MPI: " << mpi->size() << " ranks, " << fixed(farm->last().tasks / farm->last().seconds, 1)
+                << " simulations/s in the last evaluation (" << farm->last().remote << " of " << farm->last().tasks
                 << " on other ranks, " << fixed(farm->last().bytes / 1024.0, 1) << " KiB of messages)\n";
 #endif
     return true;
@@ -330,7 +330,11 @@ const bool kRegistered = registerCommand(
            ->check(CLI::Range(1.0, 1e6));
        return [o] {
          if (!launchedByMpi()) return runEvolve(*o, nullptr);
-         return runAsMpiRank("evolve", [o](MpiSession* mpi) { return runEvolve(*o, mpi); }, o->threads.value_or(0), o->out);
+         return runAsMpiRank(
+             "evolve", [o](MpiSession* mpi) { return runEvolve(*o, mpi); },
+             [o](MpiSession* mpi) { return serveEvolution(mpi, o->threads.value_or(0)); },
+             "swarmbt evolve: the MPI job was stopped (a rank died, or the launcher was interrupted); every finished "
+             "generation is saved in " + o->out + ": continue with --resume");
        };
      }});
 

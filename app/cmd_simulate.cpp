@@ -3,13 +3,18 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
+#include <thread>
 
 #include "app/command.h"
 #include "app/common.h"
+#include "app/evaluation_bytes.h"
+#include "app/mpi_farm.h"
 #include "bt/json.h"
 #include "sim/evaluation.h"
 #include "sim/scenario.h"
@@ -81,9 +86,17 @@ void printJson(const sim::Scenario& scenario, const std::vector<sim::Evaluation>
   std::cout << bt::jsonText(doc) << "\n";
 }
 
-int runSimulate(const SimulateOptions& o) {
+// What the runs need: every rank of an MPI job makes it from the same options.
+struct Setup {
+  std::shared_ptr<xml::BehaviourLibrary> library;
+  sim::Scenario scenario;
+  sim::ControllerFactory explore, controller;
+  std::vector<std::uint64_t> seeds;
+};
+
+std::optional<Setup> prepare(const SimulateOptions& o) {
   auto loaded = loadLibrary(o.libraries);
-  if (!loaded) return 1;
+  if (!loaded) return std::nullopt;
   auto library = std::make_shared<xml::BehaviourLibrary>(std::move(*loaded));
 
   sim::Scenario scenario = sim::thesisScenario();
@@ -91,18 +104,18 @@ int runSimulate(const SimulateOptions& o) {
     bt::Diagnostics problems;
     auto s = sim::readScenarioFile(o.scenario, problems);
     printDiagnostics(problems);
-    if (!s) return 1;
+    if (!s) return std::nullopt;
     scenario = std::move(*s);
   }
 
   auto tree = loadTree(o.tree, *library);
-  if (!tree) return 1;
+  if (!tree) return std::nullopt;
   auto doc = std::make_shared<const xml::TreeDocument>(std::move(*tree));
   {
     bt::Diagnostics problems;
     if (!xml::buildTree(*doc, *library, 1, problems)) {
       printDiagnostics(problems);
-      return 1;
+      return std::nullopt;
     }
   }
   bt::Diagnostics problems;
@@ -110,7 +123,7 @@ int runSimulate(const SimulateOptions& o) {
   if (!exploreDoc || !xml::buildTree(*exploreDoc, *library, 1, problems)) {
     printDiagnostics(problems);
     std::cerr << "swarmbt simulate: the behaviour library has no usable Exploration behaviour\n";
-    return 1;
+    return std::nullopt;
   }
   const sim::ControllerFactory explore =
       factoryFor(std::make_shared<const xml::TreeDocument>(std::move(*exploreDoc)), library);
@@ -119,6 +132,61 @@ int runSimulate(const SimulateOptions& o) {
   const std::uint64_t first = o.seed.value_or(scenario.seed);
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < o.runs; ++k) seeds.push_back(first + static_cast<std::uint64_t>(k));
+  return Setup{library, std::move(scenario), explore, controller, std::move(seeds)};
+}
+
+// The runs of `seeds`, on this process's threads or, under MPI, over the job's ranks.
+std::vector<sim::Evaluation> runMany(const Setup& s, std::span<const std::uint64_t> seeds, unsigned threads,
+                                     const sim::Progress& progress, [[maybe_unused]] MpiSession* mpi) {
+#ifdef SWARMBT_WITH_MPI
+  if (mpi) {
+    MpiJobs jobs(*mpi, static_cast<int>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())), 600);
+    // The job's payload: its seeds.
+    std::vector<char> payload(seeds.size() * sizeof(std::uint64_t));
+    std::memcpy(payload.data(), seeds.data(), payload.size());
+    const std::vector<std::string> bytes = jobs.run(payload, seeds.size(), [&](std::size_t k) {
+      return packEvaluation(sim::evaluate(s.scenario, s.explore, s.controller, seeds[k]));
+    });
+    jobs.stop();
+    std::vector<sim::Evaluation> runs;
+    for (const std::string& b : bytes) {
+      auto e = unpackEvaluation(b);
+      if (!e) throw std::runtime_error("an MPI rank could not run a simulation");
+      runs.push_back(std::move(*e));
+    }
+    if (progress) progress(seeds.size(), seeds.size());
+    std::cerr << "simulate: MPI: " << mpi->size() << " ranks, " << jobs.last().remote << " of " << seeds.size()
+              << " runs on other ranks\n";
+    return runs;
+  }
+#endif
+  return sim::evaluateMany(s.scenario, s.explore, s.controller, seeds, threads, progress);
+}
+
+// A worker rank: the runs rank 0 hands out.
+int serveRuns(const SimulateOptions& o, [[maybe_unused]] MpiSession* mpi) {
+  const auto s = prepare(o);
+  if (!s) return 1;
+#ifdef SWARMBT_WITH_MPI
+  const unsigned threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  serveJobs(*mpi, static_cast<int>(threads), [&](const std::vector<char>& payload) -> TaskFunction {
+    auto seeds = std::make_shared<std::vector<std::uint64_t>>(payload.size() / sizeof(std::uint64_t));
+    std::memcpy(seeds->data(), payload.data(), seeds->size() * sizeof(std::uint64_t));
+    return [&s, seeds](std::size_t k) {
+      return packEvaluation(sim::evaluate(s->scenario, s->explore, s->controller, (*seeds)[k]));
+    };
+  });
+#endif
+  return 0;
+}
+
+int runSimulate(const SimulateOptions& o, MpiSession* mpi) {
+  const auto setup = prepare(o);
+  if (!setup) return 1;
+  const sim::Scenario& scenario = setup->scenario;
+  const sim::ControllerFactory& explore = setup->explore;
+  const sim::ControllerFactory& controller = setup->controller;
+  const std::vector<std::uint64_t>& seeds = setup->seeds;
 
   const bool tty = isatty(STDERR_FILENO) != 0;
   auto progress = [&](std::size_t done, std::size_t total) {
@@ -136,11 +204,21 @@ int runSimulate(const SimulateOptions& o) {
     trace.emplace();
     runs.push_back(sim::evaluate(scenario, explore, controller, seeds[0], &*trace));
     progress(1, seeds.size());
-    const auto rest = sim::evaluateMany(scenario, explore, controller, std::span(seeds).subspan(1), o.threads,
-                                        [&](std::size_t done, std::size_t total) { progress(done + 1, total + 1); });
-    runs.insert(runs.end(), rest.begin(), rest.end());
+    try {
+      const auto rest = runMany(*setup, std::span(seeds).subspan(1), o.threads,
+                                [&](std::size_t done, std::size_t total) { progress(done + 1, total + 1); }, mpi);
+      runs.insert(runs.end(), rest.begin(), rest.end());
+    } catch (const std::exception& e) {
+      std::cerr << "swarmbt simulate: " << e.what() << "\n";
+      return 1;
+    }
   } else {
-    runs = sim::evaluateMany(scenario, explore, controller, seeds, o.threads, progress);
+    try {
+      runs = runMany(*setup, seeds, o.threads, progress, mpi);
+    } catch (const std::exception& e) {
+      std::cerr << "swarmbt simulate: " << e.what() << "\n";
+      return 1;
+    }
   }
 
   if (!o.trace.empty()) {
@@ -185,7 +263,13 @@ const bool kRegistered = registerCommand(
        addLibraryOption(sub, o->libraries);
        sub.footer("Each run: the robots explore for the scenario's exploration time (not scored), then run TREE "
                   "for its controller time. Results do not depend on --threads.");
-       return [o] { return runSimulate(*o); };
+       return [o] {
+         if (!launchedByMpi()) return runSimulate(*o, nullptr);
+         return runAsMpiRank(
+             "simulate", [o](MpiSession* mpi) { return runSimulate(*o, mpi); },
+             [o](MpiSession* mpi) { return serveRuns(*o, mpi); },
+             "swarmbt simulate: the MPI job was stopped (a rank died, or the launcher was interrupted)");
+       };
      }});
 
 }  // namespace

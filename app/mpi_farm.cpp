@@ -40,7 +40,7 @@ using Clock = std::chrono::steady_clock;
 
 // A job as bytes: controller count, seed count, text lengths, texts, seeds.
 std::vector<char> packJob(std::span<const std::string> controllers, std::span<const std::uint64_t> seeds) {
-  std::vector<std::int64_t> head{1, static_cast<std::int64_t>(controllers.size()), static_cast<std::int64_t>(seeds.size())};
+  std::vector<std::int64_t> head{static_cast<std::int64_t>(controllers.size()), static_cast<std::int64_t>(seeds.size())};
   for (const std::string& c : controllers) head.push_back(static_cast<std::int64_t>(c.size()));
   std::vector<char> bytes(head.size() * sizeof(std::int64_t));
   std::memcpy(bytes.data(), head.data(), bytes.size());
@@ -58,9 +58,9 @@ struct Job {
 
 Job unpackJob(const std::vector<char>& bytes) {
   std::int64_t counts[2];
-  std::memcpy(counts, bytes.data() + sizeof(std::int64_t), sizeof counts);
+  std::memcpy(counts, bytes.data(), sizeof counts);
   std::vector<std::int64_t> lengths(static_cast<std::size_t>(counts[0]));
-  std::size_t at = sizeof(std::int64_t) + sizeof counts;
+  std::size_t at = sizeof counts;
   std::memcpy(lengths.data(), bytes.data() + at, lengths.size() * sizeof(std::int64_t));
   at += lengths.size() * sizeof(std::int64_t);
   Job job;
@@ -83,6 +83,10 @@ void waitFor(int source, int tag, MPI_Status& status) {
     if (flag) return;
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
+}
+
+int hardwareThreadsOr(int threads) {
+  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 void broadcastBytes(std::vector<char>& bytes, int root) {
@@ -129,27 +133,24 @@ void broadcastSetup(FarmSetup& setup, const MpiSession& mpi) {
   setup.scenario_xml = text.substr(at + 2);
 }
 
-MpiFarm::MpiFarm(const MpiSession& mpi, gp::FitnessFunction fitness, int threads, double timeout_s)
-    : mpi_(mpi), fitness_(std::move(fitness)), threads_(std::max(1, threads)), timeout_s_(timeout_s) {}
+MpiJobs::MpiJobs(const MpiSession& mpi, int threads, double timeout_s)
+    : mpi_(mpi), threads_(std::max(1, threads)), timeout_s_(timeout_s) {}
 
-std::vector<gp::FitnessResult> MpiFarm::evaluate(std::span<const std::string> controllers,
-                                                 std::span<const std::uint64_t> seeds) {
+std::vector<std::string> MpiJobs::run(const std::vector<char>& payload, std::size_t tasks, const TaskFunction& local) {
   const auto start = Clock::now();
   last_ = Stats{};
-  const std::vector<char> bytes = packJob(controllers, seeds);
-  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
-    throw std::runtime_error("a generation's controllers exceed 2 GiB: too large for one MPI message");
+  std::vector<char> job(sizeof(std::int64_t));
+  const std::int64_t go = 1;
+  std::memcpy(job.data(), &go, sizeof go);
+  job.insert(job.end(), payload.begin(), payload.end());
+  if (job.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("a job of more than 2 GiB is too large for one MPI message");
   std::vector<MPI_Request> sends(static_cast<std::size_t>(mpi_.size() - 1));
   for (int w = 1; w < mpi_.size(); ++w)
-    MPI_Isend(bytes.data(), static_cast<int>(bytes.size()), MPI_CHAR, w, kJob, MPI_COMM_WORLD, &sends[static_cast<std::size_t>(w - 1)]);
-  last_.bytes += bytes.size() * static_cast<std::uint64_t>(mpi_.size() - 1);
+    MPI_Isend(job.data(), static_cast<int>(job.size()), MPI_CHAR, w, kJob, MPI_COMM_WORLD, &sends[static_cast<std::size_t>(w - 1)]);
+  last_.bytes += job.size() * static_cast<std::uint64_t>(mpi_.size() - 1);
 
-  // Rank 0's own documents for its threads.
-  std::vector<tinyxml2::XMLDocument> docs(controllers.size());
-  for (std::size_t c = 0; c < controllers.size(); ++c) docs[c].Parse(controllers[c].data(), controllers[c].size());
-
-  const std::size_t tasks = controllers.size() * seeds.size();
-  std::vector<gp::FitnessResult> results(tasks);
+  std::vector<std::string> results(tasks);
   std::mutex queue;
   std::size_t next = 0;
   auto take = [&]() -> std::optional<std::size_t> {
@@ -159,14 +160,14 @@ std::vector<gp::FitnessResult> MpiFarm::evaluate(std::span<const std::string> co
   };
   std::atomic<bool> abandon{false};
   std::exception_ptr failure;
-  std::vector<std::thread> local;
+  std::vector<std::thread> locals;
   for (int k = 0; k < threads_; ++k)
-    local.emplace_back([&] {
+    locals.emplace_back([&] {
       while (!abandon) {
         const auto t = take();
         if (!t) return;
         try {
-          results[*t] = fitness_(*docs[*t / seeds.size()].RootElement(), seeds[*t % seeds.size()]);
+          results[*t] = local(*t);
         } catch (...) {
           std::lock_guard lock(queue);
           if (!failure) failure = std::current_exception();
@@ -174,85 +175,88 @@ std::vector<gp::FitnessResult> MpiFarm::evaluate(std::span<const std::string> co
         }
       }
     });
-  auto joinLocal = [&] {
-    for (auto& t : local) t.join();
-    local.clear();
+  auto joinLocals = [&] {
+    for (auto& t : locals) t.join();
+    locals.clear();
   };
 
   // Serve the other ranks until each has been told that the job is done.
-  const int workers = mpi_.size() - 1;
-  std::vector<int> holding(static_cast<std::size_t>(mpi_.size()), 0);
-  std::vector<bool> done(static_cast<std::size_t>(mpi_.size()), false);
-  std::vector<Clock::time_point> heard(static_cast<std::size_t>(mpi_.size()), Clock::now());
-  int released = 0;
-  std::vector<double> message;
-  while (released < workers) {
+  const std::size_t ranks = static_cast<std::size_t>(mpi_.size());
+  std::vector<int> holding(ranks, 0);
+  std::vector<bool> released(ranks, false);
+  std::vector<Clock::time_point> heard(ranks, Clock::now());
+  std::size_t left = ranks - 1;
+  std::vector<char> message;
+  while (left > 0) {
     int flag = 0;
     MPI_Status status;
     MPI_Iprobe(MPI_ANY_SOURCE, kResults, MPI_COMM_WORLD, &flag, &status);
     if (!flag) {
-      const auto now = Clock::now();
       // A rank that owes an answer (results, or its first request of the job) for too long hangs.
-      for (int w = 1; w < mpi_.size(); ++w)
-        if (!done[static_cast<std::size_t>(w)] &&
-            std::chrono::duration<double>(now - heard[static_cast<std::size_t>(w)]).count() > timeout_s_) {
+      const auto now = Clock::now();
+      for (std::size_t w = 1; w < ranks; ++w)
+        if (!released[w] && std::chrono::duration<double>(now - heard[w]).count() > timeout_s_) {
           abandon = true;
-          joinLocal();
+          joinLocals();
           throw std::runtime_error("MPI rank " + std::to_string(w) + " has not answered for " +
                                    std::to_string(static_cast<int>(timeout_s_)) + " s (holding " +
-                                   std::to_string(holding[static_cast<std::size_t>(w)]) +
-                                   " simulations); the finished generations are saved: continue with --resume");
+                                   std::to_string(holding[w]) + " simulations)");
         }
       std::this_thread::sleep_for(std::chrono::microseconds(200));
       continue;
     }
     int count = 0;
-    MPI_Get_count(&status, MPI_DOUBLE, &count);
+    MPI_Get_count(&status, MPI_CHAR, &count);
     message.resize(static_cast<std::size_t>(count));
-    MPI_Recv(message.data(), count, MPI_DOUBLE, status.MPI_SOURCE, kResults, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Recv(message.data(), count, MPI_CHAR, status.MPI_SOURCE, kResults, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     const std::size_t w = static_cast<std::size_t>(status.MPI_SOURCE);
     heard[w] = Clock::now();
-    last_.bytes += static_cast<std::uint64_t>(count) * sizeof(double);
-    const int capacity = static_cast<int>(message[0]);
-    const std::size_t got = static_cast<std::size_t>(message[1]);
-    for (std::size_t r = 0; r < got; ++r) {
-      const double* e = &message[2 + 4 * r];
-      results[static_cast<std::size_t>(e[0])] = {e[1], e[2], e[3]};
+    last_.bytes += static_cast<std::uint64_t>(count);
+    // threads, results; then per result: task, size, bytes.
+    std::int64_t head[2];
+    std::memcpy(head, message.data(), sizeof head);
+    std::size_t at = sizeof head;
+    for (std::int64_t r = 0; r < head[1]; ++r) {
+      std::int64_t entry[2];
+      std::memcpy(entry, message.data() + at, sizeof entry);
+      at += sizeof entry;
+      results[static_cast<std::size_t>(entry[0])].assign(message.data() + at, static_cast<std::size_t>(entry[1]));
+      at += static_cast<std::size_t>(entry[1]);
     }
-    holding[w] -= static_cast<int>(got);
-    last_.remote += got;
+    holding[w] -= static_cast<int>(head[1]);
+    last_.remote += static_cast<std::uint64_t>(head[1]);
     std::vector<std::int64_t> give;
     if (!abandon)
-      for (int k = 0; k < capacity; ++k)
+      for (std::int64_t k = 0; k < head[0]; ++k)
         if (const auto t = take()) give.push_back(static_cast<std::int64_t>(*t));
     holding[w] += static_cast<int>(give.size());
     MPI_Send(give.data(), static_cast<int>(give.size()), MPI_INT64_T, status.MPI_SOURCE, kTasks, MPI_COMM_WORLD);
     last_.bytes += give.size() * sizeof(std::int64_t);
     if (give.empty()) {
-      ++released;
-      done[w] = true;
+      released[w] = true;
+      --left;
     }
   }
-  joinLocal();
+  joinLocals();
   MPI_Waitall(static_cast<int>(sends.size()), sends.data(), MPI_STATUSES_IGNORE);  // every worker has the job
   if (failure) std::rethrow_exception(failure);
-  last_.simulations = tasks;
+  last_.tasks = tasks;
   last_.seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  total_.simulations += last_.simulations;
+  total_.tasks += last_.tasks;
   total_.remote += last_.remote;
   total_.bytes += last_.bytes;
   total_.seconds += last_.seconds;
   return results;
 }
 
-void MpiFarm::stop() {
+void MpiJobs::stop() {
   if (stopped_) return;
   stopped_ = true;
   const std::int64_t go = 0;
   for (int w = 1; w < mpi_.size(); ++w) MPI_Send(&go, 1, MPI_INT64_T, w, kJob, MPI_COMM_WORLD);
 }
 
-void serveSimulations(const MpiSession&, const gp::FitnessFunction& fitness, int threads) {
+void serveJobs(const MpiSession&, int threads, const std::function<TaskFunction(const std::vector<char>&)>& prepare) {
   threads = std::max(1, threads);
   std::vector<char> bytes;
   for (;;) {
@@ -265,11 +269,16 @@ void serveSimulations(const MpiSession&, const gp::FitnessFunction& fitness, int
     std::int64_t go = 0;
     std::memcpy(&go, bytes.data(), sizeof go);
     if (go == 0) return;
-    const Job job = unpackJob(bytes);
-    std::vector<double> message{static_cast<double>(threads), 0.0};
+    const TaskFunction task = prepare(std::vector<char>(bytes.begin() + sizeof go, bytes.end()));
+    std::vector<char> message(2 * sizeof(std::int64_t));
+    auto setHead = [&](std::int64_t results) {
+      const std::int64_t head[2] = {threads, results};
+      std::memcpy(message.data(), head, sizeof head);
+    };
+    setHead(0);
     std::vector<std::int64_t> tasks;
     for (;;) {
-      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_DOUBLE, 0, kResults, MPI_COMM_WORLD);
+      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kResults, MPI_COMM_WORLD);
       MPI_Status status;
       waitFor(0, kTasks, status);
       int count = 0;
@@ -277,25 +286,70 @@ void serveSimulations(const MpiSession&, const gp::FitnessFunction& fitness, int
       tasks.resize(static_cast<std::size_t>(count));
       MPI_Recv(tasks.data(), count, MPI_INT64_T, 0, kTasks, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (tasks.empty()) break;
-      // One thread per task; a failing simulation answers NaN, which rank 0 reports.
-      std::vector<gp::FitnessResult> done(tasks.size());
-      auto run = [&](std::size_t k) {
-        const std::size_t t = static_cast<std::size_t>(tasks[k]);
+      std::vector<std::string> done(tasks.size());
+      auto runOne = [&](std::size_t k) {
         try {
-          done[k] = fitness(*job.controllers[t / job.seeds.size()]->RootElement(), job.seeds[t % job.seeds.size()]);
+          done[k] = task(static_cast<std::size_t>(tasks[k]));
         } catch (...) {
-          done[k] = {std::nan(""), std::nan(""), 0.0};
+          done[k].clear();  // rank 0 reports it
         }
       };
       std::vector<std::thread> pool;
-      for (std::size_t k = 1; k < tasks.size(); ++k) pool.emplace_back(run, k);
-      run(0);
+      for (std::size_t k = 1; k < tasks.size(); ++k) pool.emplace_back(runOne, k);
+      runOne(0);
       for (auto& t : pool) t.join();
-      message.assign({static_cast<double>(threads), static_cast<double>(tasks.size())});
-      for (std::size_t k = 0; k < tasks.size(); ++k)
-        message.insert(message.end(), {static_cast<double>(tasks[k]), done[k].fitness, done[k].normalised, done[k].delivered});
+      message.resize(2 * sizeof(std::int64_t));
+      setHead(static_cast<std::int64_t>(tasks.size()));
+      for (std::size_t k = 0; k < tasks.size(); ++k) {
+        const std::int64_t entry[2] = {tasks[k], static_cast<std::int64_t>(done[k].size())};
+        const char* e = reinterpret_cast<const char*>(entry);
+        message.insert(message.end(), e, e + sizeof entry);
+        message.insert(message.end(), done[k].begin(), done[k].end());
+      }
     }
   }
+}
+
+namespace {
+std::string packFitness(const gp::FitnessResult& r) {
+  const double v[3] = {r.fitness, r.normalised, r.delivered};
+  return std::string(reinterpret_cast<const char*>(v), sizeof v);
+}
+}  // namespace
+
+MpiFarm::MpiFarm(const MpiSession& mpi, gp::FitnessFunction fitness, int threads, double timeout_s)
+    : jobs_(mpi, threads, timeout_s), fitness_(std::move(fitness)) {}
+
+std::vector<gp::FitnessResult> MpiFarm::evaluate(std::span<const std::string> controllers,
+                                                 std::span<const std::uint64_t> seeds) {
+  std::vector<tinyxml2::XMLDocument> docs(controllers.size());
+  for (std::size_t c = 0; c < controllers.size(); ++c) docs[c].Parse(controllers[c].data(), controllers[c].size());
+  std::vector<std::string> bytes;
+  try {
+    bytes = jobs_.run(packJob(controllers, seeds), controllers.size() * seeds.size(), [&](std::size_t t) {
+      return packFitness(fitness_(*docs[t / seeds.size()].RootElement(), seeds[t % seeds.size()]));
+    });
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + "; the finished generations are saved: continue with --resume");
+  }
+  std::vector<gp::FitnessResult> results(bytes.size());
+  for (std::size_t t = 0; t < bytes.size(); ++t) {
+    if (bytes[t].size() != 3 * sizeof(double)) throw std::runtime_error("an MPI rank could not run a simulation");
+    double v[3];
+    std::memcpy(v, bytes[t].data(), sizeof v);
+    results[t] = {v[0], v[1], v[2]};
+  }
+  return results;
+}
+
+void serveSimulations(const MpiSession& mpi, const gp::FitnessFunction& fitness, int threads) {
+  std::shared_ptr<Job> job;
+  serveJobs(mpi, threads, [&](const std::vector<char>& payload) -> TaskFunction {
+    job = std::make_shared<Job>(unpackJob(payload));
+    return [job, &fitness](std::size_t t) {
+      return packFitness(fitness(*job->controllers[t / job->seeds.size()]->RootElement(), job->seeds[t % job->seeds.size()]));
+    };
+  });
 }
 
 namespace {
@@ -310,22 +364,24 @@ extern "C" void onTerminate(int) {
 }
 }  // namespace
 
-int runAsMpiRank(const std::string& what, const std::function<int(MpiSession*)>& rank0, int worker_threads,
-                 const std::string& out_dir) {
+int runAsMpiRank(const std::string&, const std::function<int(MpiSession*)>& rank0,
+                 const std::function<int(MpiSession*)>& worker, const std::string& stopped) {
   MpiSession mpi;
   if (mpi.rank() == 0) {
     // When a rank dies, the launcher stops the others with SIGTERM: say what it means.
     static std::string message;
-    message = "swarmbt " + what + ": the MPI job was stopped (a rank died, or the launcher was interrupted); " +
-              "every finished generation is saved in " + out_dir + ": continue with --resume\n";
+    message = stopped + "\n";
     gStoppedMessage = message.c_str();
     std::signal(SIGTERM, onTerminate);
-    const int status = rank0(&mpi);
-    if (status != 0) mpi.abort(status);  // the others may be waiting for work
-    return 0;
   }
+  const int status = mpi.rank() == 0 ? rank0(&mpi) : worker(&mpi);
+  if (status != 0) mpi.abort(status);  // the others may be waiting for work
+  return 0;
+}
+
+int serveEvolution(MpiSession* mpi, int worker_threads) {
   FarmSetup setup;
-  broadcastSetup(setup, mpi);
+  broadcastSetup(setup, *mpi);
   bt::Diagnostics problems;
   auto library = loadLibrary(setup.libraries);
   std::optional<sim::Scenario> scenario;
@@ -336,11 +392,10 @@ int runAsMpiRank(const std::string& what, const std::function<int(MpiSession*)>&
                                setup.objective, problems);
   if (!fitness) {
     printDiagnostics(problems);
-    std::cerr << "swarmbt " << what << ": MPI rank " << mpi.rank() << " cannot build the simulator\n";
-    mpi.abort(1);
+    std::cerr << "swarmbt evolve: MPI rank " << mpi->rank() << " cannot build the simulator\n";
+    return 1;
   }
-  const int threads = worker_threads > 0 ? worker_threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  serveSimulations(mpi, *fitness, threads);
+  serveSimulations(*mpi, *fitness, hardwareThreadsOr(worker_threads));
   return 0;
 }
 

@@ -19,13 +19,15 @@ bool builtWithMpi();
 
 class MpiSession;
 
-/// A command as one rank of an MPI job (docs/cluster.md): rank 0 runs `rank0` with the session
-/// (it broadcasts a FarmSetup and evaluates through an MpiFarm), the others receive the setup
-/// and serve simulations on `worker_threads` threads (0: one per hardware thread). A failure
-/// of rank 0 ends the whole job (MPI_Abort) with its status. Without MPI support: an error.
-/// `what` names the command in messages, `out_dir` the folder a stopped run can resume from.
-int runAsMpiRank(const std::string& what, const std::function<int(MpiSession*)>& rank0, int worker_threads,
-                 const std::string& out_dir);
+/// A command as one rank of an MPI job (docs/cluster.md): rank 0 runs `rank0`, the others
+/// `worker` (both get the session). A non-zero status of either ends the whole job
+/// (MPI_Abort) with it. `what` names the command in messages; `stopped` is what rank 0 says
+/// when the launcher stops the job (a rank died). Without MPI support: an error.
+int runAsMpiRank(const std::string& what, const std::function<int(MpiSession*)>& rank0,
+                 const std::function<int(MpiSession*)>& worker, const std::string& stopped);
+/// The worker side of `swarmbt evolve`: receives the FarmSetup, builds the simulator's fitness
+/// and serves MpiFarm's jobs on `threads` threads (0: one per hardware thread).
+int serveEvolution(MpiSession* mpi, int threads);
 
 #ifdef SWARMBT_WITH_MPI
 
@@ -54,38 +56,62 @@ struct FarmSetup {
 /// Rank 0 sends `setup`; the other ranks receive it into `setup`.
 void broadcastSetup(FarmSetup& setup, const MpiSession& mpi);
 
-/// Rank 0's side. Tasks (one simulation each) go to the ranks that ask for work, as many as
-/// the asking rank has threads; rank 0's own `threads` threads take tasks from the same queue.
-class MpiFarm final : public gp::SimulationFarm {
+/// One task of a job: its index in, its result out (any bytes).
+using TaskFunction = std::function<std::string(std::size_t task)>;
+
+/// Rank 0's side of jobs of independent tasks. A job's `payload` goes to every other rank;
+/// its tasks (one simulation each) go to the ranks that ask for work, as many as the asking
+/// rank has threads; rank 0's own `threads` threads run tasks from the same queue.
+class MpiJobs {
  public:
-  MpiFarm(const MpiSession& mpi, gp::FitnessFunction fitness, int threads, double timeout_s);
-  /// Throws std::runtime_error when a rank has held tasks for `timeout_s` without answering.
-  std::vector<gp::FitnessResult> evaluate(std::span<const std::string> controllers,
-                                          std::span<const std::uint64_t> seeds) override;
-  /// Tells the other ranks that there is no more work (they return from serveSimulations).
+  MpiJobs(const MpiSession& mpi, int threads, double timeout_s);
+  /// The results of tasks 0..tasks−1, in task order; `local` runs a task on rank 0. Throws
+  /// std::runtime_error when a rank has owed an answer for `timeout_s`, and rethrows what
+  /// `local` throws; a task a worker could not run comes back empty.
+  std::vector<std::string> run(const std::vector<char>& payload, std::size_t tasks, const TaskFunction& local);
+  /// Tells the other ranks that there is no more work (they return from serveJobs).
   void stop();
 
   struct Stats {
-    std::uint64_t simulations = 0;  ///< in all
-    std::uint64_t remote = 0;       ///< run by the other ranks
-    std::uint64_t bytes = 0;        ///< sent and received by rank 0
-    double seconds = 0;             ///< spent in evaluate
+    std::uint64_t tasks = 0;   ///< in all
+    std::uint64_t remote = 0;  ///< run by the other ranks
+    std::uint64_t bytes = 0;   ///< sent and received by rank 0
+    double seconds = 0;        ///< spent in run
   };
-  /// Of the latest evaluate call, and of all of them.
+  /// Of the latest run call, and of all of them.
   const Stats& last() const { return last_; }
   const Stats& total() const { return total_; }
+  const MpiSession& session() const { return mpi_; }
 
  private:
   const MpiSession& mpi_;
-  gp::FitnessFunction fitness_;
   int threads_;
   double timeout_s_;
   bool stopped_ = false;
   Stats last_, total_;
 };
 
-/// A worker rank's loop: simulates the tasks rank 0 sends, on `threads` threads, until rank 0
-/// says stop.
+/// A worker rank's loop: for each job, `prepare(payload)` gives the function that runs one of
+/// its tasks; tasks run on `threads` threads; returns when rank 0 says stop. A task that
+/// throws answers an empty result.
+void serveJobs(const MpiSession& mpi, int threads, const std::function<TaskFunction(const std::vector<char>&)>& prepare);
+
+/// The GP's simulations as MPI jobs: a job per evaluation, its payload the distinct framed
+/// controllers and the seeds.
+class MpiFarm final : public gp::SimulationFarm {
+ public:
+  MpiFarm(const MpiSession& mpi, gp::FitnessFunction fitness, int threads, double timeout_s);
+  std::vector<gp::FitnessResult> evaluate(std::span<const std::string> controllers,
+                                          std::span<const std::uint64_t> seeds) override;
+  void stop() { jobs_.stop(); }
+  const MpiJobs::Stats& last() const { return jobs_.last(); }
+
+ private:
+  MpiJobs jobs_;
+  gp::FitnessFunction fitness_;
+};
+
+/// A worker rank of `swarmbt evolve`: serves MpiFarm's jobs with `fitness`.
 void serveSimulations(const MpiSession& mpi, const gp::FitnessFunction& fitness, int threads);
 
 #endif

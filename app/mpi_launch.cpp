@@ -22,7 +22,11 @@ bool builtWithMpi() {
 }
 
 #ifndef SWARMBT_WITH_MPI
-int runAsMpiRank(const std::string& what, const std::function<int(MpiSession*)>&, int, const std::string&) {
+// Without MPI no rank is ever started, so serveEvolution is never called.
+int serveEvolution(MpiSession*, int) { return 1; }
+
+int runAsMpiRank(const std::string& what, const std::function<int(MpiSession*)>&, const std::function<int(MpiSession*)>&,
+                 const std::string&) {
   std::cerr << "swarmbt " << what
             << ": started by an MPI launcher, but this swarmbt was built without MPI (install libopenmpi-dev and "
                "build again: README, \"Running on a cluster\")\n";

@@ -170,5 +170,35 @@ TEST(MpiEvolve, AHungWorkerIsReportedByRankZero) {
   ::waitpid(job, &status, 0);
 }
 
+/// stdout of a command line.
+std::string output(const std::vector<std::string>& args) {
+  std::string command;
+  for (const auto& a : args) command += "'" + a + "' ";
+  command += "2>/dev/null";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::string out;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  EXPECT_EQ(::pclose(pipe), 0) << command;
+  return out;
+}
+
+TEST(MpiSimulate, RanksGiveTheOneProcessResultsByteForByte) {
+  const std::string tree = std::string(SWARMBT_SOURCE_DIR) + "/examples/controllers/transport.xml";
+  const std::string mixed = std::string(SWARMBT_SOURCE_DIR) + "/examples/scenarios/mixed.xml";
+  const std::vector<std::string> thesis{"simulate", tree, "--runs", "5", "--json"};
+  const std::string one = output(std::vector<std::string>{kExe} + thesis);
+  ASSERT_GT(one.size(), 1000u);
+  EXPECT_EQ(output(mpirun(3) + thesis + std::vector<std::string>{"--threads", "1"}), one);
+  // With a trace the first run stays on rank 0; text output too.
+  const fs::path dir = freshDir("mpi_simulate");
+  const std::vector<std::string> traced{"simulate", tree, "--scenario", mixed, "--runs", "4", "--seed", "5",
+                                        "--trace", (dir / "t.jsonl").string()};
+  const std::string oneText = output(std::vector<std::string>{kExe} + traced);
+  const std::string oneTrace = readFile(dir / "t.jsonl");
+  EXPECT_EQ(output(mpirun(2) + traced), oneText);
+  EXPECT_EQ(readFile(dir / "t.jsonl"), oneTrace);
+}
+
 }  // namespace
 }  // namespace swarmbt

@@ -1,0 +1,16 @@
+#pragma once
+// A simulation's outcome as bytes, exactly (every double bit for bit), for the MPI farm of
+// `swarmbt simulate` (docs/cluster.md).
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "sim/evaluation.h"
+
+namespace swarmbt::app {
+
+std::string packEvaluation(const sim::Evaluation& e);
+/// nullopt when the bytes are not a packed evaluation.
+std::optional<sim::Evaluation> unpackEvaluation(std::string_view bytes);
+
+}  // namespace swarmbt::app
