@@ -89,6 +89,17 @@ int hardwareThreadsOr(int threads) {
   return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+// The next message with `tag` from rank 0, into `into` (resized to it).
+template <class T>
+void receiveFromRoot(int tag, MPI_Datatype type, std::vector<T>& into) {
+  MPI_Status status;
+  waitFor(0, tag, status);
+  int count = 0;
+  MPI_Get_count(&status, type, &count);
+  into.resize(static_cast<std::size_t>(count));
+  MPI_Recv(into.data(), count, type, 0, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+}
+
 void broadcastBytes(std::vector<char>& bytes, int root) {
   std::int64_t n = static_cast<std::int64_t>(bytes.size());
   MPI_Bcast(&n, 1, MPI_INT64_T, root, MPI_COMM_WORLD);
@@ -260,12 +271,7 @@ void serveJobs(const MpiSession&, int threads, const std::function<TaskFunction(
   threads = std::max(1, threads);
   std::vector<char> bytes;
   for (;;) {
-    MPI_Status probe;
-    waitFor(0, kJob, probe);
-    int size = 0;
-    MPI_Get_count(&probe, MPI_CHAR, &size);
-    bytes.resize(static_cast<std::size_t>(size));
-    MPI_Recv(bytes.data(), size, MPI_CHAR, 0, kJob, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    receiveFromRoot(kJob, MPI_CHAR, bytes);
     std::int64_t go = 0;
     std::memcpy(&go, bytes.data(), sizeof go);
     if (go == 0) return;
@@ -279,12 +285,7 @@ void serveJobs(const MpiSession&, int threads, const std::function<TaskFunction(
     std::vector<std::int64_t> tasks;
     for (;;) {
       MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kResults, MPI_COMM_WORLD);
-      MPI_Status status;
-      waitFor(0, kTasks, status);
-      int count = 0;
-      MPI_Get_count(&status, MPI_INT64_T, &count);
-      tasks.resize(static_cast<std::size_t>(count));
-      MPI_Recv(tasks.data(), count, MPI_INT64_T, 0, kTasks, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      receiveFromRoot(kTasks, MPI_INT64_T, tasks);
       if (tasks.empty()) break;
       std::vector<std::string> done(tasks.size());
       auto runOne = [&](std::size_t k) {

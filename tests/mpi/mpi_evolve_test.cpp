@@ -119,6 +119,16 @@ int lines(const fs::path& file) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
+/// The pid of rank `rank` of the job writing to `out`, once `generations` rows are written.
+pid_t rankOnceRunning(int rank, const fs::path& out, int generations) {
+  pid_t worker = -1;
+  for (int k = 0; k < 600 && (worker < 0 || lines(out / "generations.csv") < generations); ++k) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (worker < 0) worker = rankProcess(rank, out);
+  }
+  return worker;
+}
+
 TEST(MpiEvolve, AKilledWorkerIsReportedAndResumeFinishesTheRun) {
   const int generations = 150;
   const fs::path local = freshDir("mpi_kill_local"), killed = freshDir("mpi_kill");
@@ -126,11 +136,7 @@ TEST(MpiEvolve, AKilledWorkerIsReportedAndResumeFinishesTheRun) {
   ASSERT_EQ(run(std::vector<std::string>{kExe} + evolve(local, generations, 1)), 0);
   const pid_t job = spawn(mpirun(3) + evolve(killed, generations, 1), err);
   ASSERT_GT(job, 0);
-  pid_t worker = -1;
-  for (int k = 0; k < 600 && (worker < 0 || lines(killed / "generations.csv") < 10); ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (worker < 0) worker = rankProcess(1, killed);
-  }
+  const pid_t worker = rankOnceRunning(1, killed, 10);
   ASSERT_GT(worker, 0);
   ASSERT_LT(lines(killed / "generations.csv"), generations + 1) << "the run ended before the kill";
   ::kill(worker, SIGKILL);
@@ -151,11 +157,7 @@ TEST(MpiEvolve, AHungWorkerIsReportedByRankZero) {
   const fs::path err = hung.string() + ".err";
   const pid_t job = spawn(mpirun(3) + evolve(hung, 400, 1) + std::vector<std::string>{"--mpi-timeout", "1"}, err);
   ASSERT_GT(job, 0);
-  pid_t worker = -1;
-  for (int k = 0; k < 600 && (worker < 0 || lines(hung / "generations.csv") < 5); ++k) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (worker < 0) worker = rankProcess(2, hung);
-  }
+  const pid_t worker = rankOnceRunning(2, hung, 5);
   ASSERT_GT(worker, 0);
   ::kill(worker, SIGSTOP);  // alive, but never answers again
   const std::string want = "swarmbt evolve: MPI rank 2 has not answered for 1 s";
