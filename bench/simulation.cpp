@@ -3,13 +3,19 @@
 //   bench_simulation --benchmark_filter=Evaluation
 // Counters: ms per evaluation of each stage (sense, control, messaging, act, physics), the
 // simulated seconds per evaluation and the simulated-to-wall-time ratio ("x_realtime").
+// Swarm size (issue 14): bench_simulation --benchmark_filter='SwarmSecond|Swarm1024'
+//   BM_SwarmSecond/N: one simulated second (10 control steps) of N robots, the thesis scenario
+//   scaled to the same density; "robot_step" is the CPU time per robot and control step.
+//   BM_Swarm1024Evaluation: a whole 130 s run of examples/scenarios/swarm1024.xml.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <string>
 
 #include "bt/file_io.h"
 #include "sim/evaluation.h"
 #include "sim/scenario.h"
+#include "sim/scenario_generation.h"
 #include "sim/world.h"
 #include "xml/behaviour_library.h"
 #include "xml/builder.h"
@@ -149,5 +155,91 @@ void BM_ControlStep(benchmark::State& state) {
   for (auto _ : state) world.step(ptrs);
 }
 BENCHMARK(BM_ControlStep)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+namespace {
+
+// The thesis scenario (SPEC §11) scaled to N robots at the same density: an arena of side
+// 5·sqrt(N/16) m, robots starting in the same share of it (x in [0.1, 0.44] of the side from the
+// centre eastwards), 3·N/16 2-porter loads on a grid in the west, markers every metre of the
+// east wall. N = 16 is the thesis scenario itself.
+sim::Scenario scaledThesis(int robots) {
+  if (robots == 16) return sim::thesisScenario();
+  const double k = std::sqrt(robots / 16.0), half = 2.5 * k;
+  sim::Scenario s;
+  s.name = "thesis x" + std::to_string(robots / 16);
+  s.arena_width_m = s.arena_height_m = 2 * half;
+  s.robots = robots;
+  s.start = {0.5 * k, 2.2 * k, -2.2 * k, 2.2 * k};
+  s.nest_markers = sim::wallMarkers(s, {sim::WallSide::East, 1.0, -half, half});
+  const int columns = static_cast<int>(std::lround(k)), rows = 3 * columns;
+  s.loads = sim::gridLoads({{2}, columns, rows, {-half, -half + 2 * k, -2.25 * k, 2.25 * k}, 0.0});
+  return s;
+}
+
+// One simulated second of N robots running the reference controller, after 10 s of
+// exploration (set up untimed in every iteration, as an evaluation starts its controller phase).
+void BM_SwarmSecond(benchmark::State& state) {
+  const Controllers& c = controllers();
+  const int n = static_cast<int>(state.range(0));
+  const sim::Scenario scenario = scaledThesis(n);
+  const auto explore = c.factory(*c.explore), controller = c.factory(*c.transport);
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto world = std::make_unique<sim::World>(scenario, seed);
+    std::vector<std::unique_ptr<bt::Tree>> exploreTrees, controlTrees;
+    std::vector<bt::Tree*> explorePtrs, controlPtrs;
+    for (std::size_t i = 0; i < world->robotCount(); ++i) {
+      exploreTrees.push_back(explore(i, sim::explorationSeed(seed, i)));
+      controlTrees.push_back(controller(i, sim::controllerSeed(seed, i)));
+      explorePtrs.push_back(exploreTrees.back().get());
+      controlPtrs.push_back(controlTrees.back().get());
+    }
+    for (int k = 0; k < 100; ++k) world->step(explorePtrs);
+    world->beginScoring();
+    state.ResumeTiming();
+    for (int k = 0; k < 10; ++k) world->step(controlPtrs);
+    state.PauseTiming();
+    world.reset();
+    ++seed;
+    state.ResumeTiming();
+  }
+  state.counters["robots"] = n;
+  state.counters["robot_step"] =
+      benchmark::Counter(10.0 * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+// Iterations: about 40,000 robot-steps timed at every size.
+BENCHMARK(BM_SwarmSecond)->Arg(16)->Iterations(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecond)->Arg(64)->Iterations(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecond)->Arg(256)->Iterations(16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecond)->Arg(1024)->Iterations(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecond)->Arg(4096)->Iterations(2)->Unit(benchmark::kMillisecond);
+
+// A whole run of the shipped 1,024-robot scenario (10 s exploration + 120 s reference
+// controller, 216 loads): "x_realtime" is the simulated seconds per CPU second.
+void BM_Swarm1024Evaluation(benchmark::State& state) {
+  const Controllers& c = controllers();
+  bt::Diagnostics d;
+  const auto scenario = sim::readScenarioFile(std::string(SWARMBT_SOURCE_DIR) + "/examples/scenarios/swarm1024.xml", d);
+  if (!scenario || !c.explore || !c.transport) {
+    state.SkipWithError("cannot read examples/scenarios/swarm1024.xml or the controllers");
+    return;
+  }
+  const auto explore = c.factory(*c.explore), controller = c.factory(*c.transport);
+  sim::StageTimes times;
+  double simulated = 0, evaluations = 0;
+  for (auto _ : state) {
+    sim::StageTimes t;
+    const sim::Evaluation e = sim::evaluate(*scenario, explore, controller, 1, nullptr, &t);
+    benchmark::DoNotOptimize(e.fitness);
+    times += t;
+    simulated += static_cast<double>(t.steps) * 0.1;
+    evaluations += 1;
+  }
+  report(state, times, simulated, evaluations);
+}
+BENCHMARK(BM_Swarm1024Evaluation)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "sim/constants.h"
 #include "sim/load_geometry.h"
 #include "sim/number_format.h"
+#include "sim/scenario_generation.h"
 #include "bt/xml_escape.h"
 
 namespace swarmbt::sim {
@@ -39,11 +40,14 @@ namespace {
 struct Origins {
   int root = 0, arena = 0, nest = 0, robots = 0, times = 0;
   std::vector<int> markers, loads;
+  std::vector<std::string> loadPaths;  // per load: the element that made it, if not <Load>[i]
+  std::vector<std::string> loadNotes;  // per load: "load 17 (row 2, column 3): " for a generated one
 };
 
 constexpr double kPlacementGap_m = 0.02;  // robots start at least 2R + gap apart
 constexpr double kAreaPerRobot_m2 = 0.15;  // the start region needs this much per robot
-constexpr int kMaxRobots = 256;
+constexpr int kMaxRobots = 10000;
+constexpr std::size_t kMaxLoads = 4096;
 
 class Checker {
  public:
@@ -98,13 +102,20 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
     c.error(at.times, "/Scenario/Times", "control must be between 0.1 and 100000 s, got " + formatShortest(s.t_sim_s));
 
   if (s.loads.empty()) c.error(at.root, "/Scenario", "a scenario needs at least one <Load>");
+  if (s.loads.size() > kMaxLoads)
+    c.error(at.root, "/Scenario",
+            "a scenario may have at most " + std::to_string(kMaxLoads) + " loads, got " + std::to_string(s.loads.size()));
   std::vector<std::vector<bt::Vec2>> outlines;
+  std::vector<double> radii;  // circumradius per load (0 for a bad one)
   for (std::size_t i = 0; i < s.loads.size(); ++i) {
     const LoadSpec& l = s.loads[i];
     const int line = lineOf(at.loads, i);
+    const std::string path = i < at.loadPaths.size() && !at.loadPaths[i].empty() ? at.loadPaths[i] : indexed("Load", i);
+    const std::string note = i < at.loadNotes.size() ? at.loadNotes[i] : "";
     if (l.porters < 2 || l.porters > 4) {
-      c.error(line, indexed("Load", i), "porters must be 2, 3 or 4, got " + std::to_string(l.porters));
+      c.error(line, path, note + "porters must be 2, 3 or 4, got " + std::to_string(l.porters));
       outlines.emplace_back();
+      radii.push_back(0.0);
       continue;
     }
     const LoadGeometry g = loadGeometry(l.porters);
@@ -115,11 +126,16 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
       outline.push_back(p);
       inside = inside && p.x > a.xmin_m && p.x < a.xmax_m && p.y > a.ymin_m && p.y < a.ymax_m;
     }
-    if (!inside) c.error(line, indexed("Load", i), "the load does not fit inside the arena at this pose");
-    for (std::size_t j = 0; j < outlines.size(); ++j)
-      if (!outlines[j].empty() && convexOverlap(outlines[j], outline))
-        c.error(line, indexed("Load", i), "the load overlaps load " + std::to_string(j + 1));
+    if (!inside) c.error(line, path, note + "the load does not fit inside the arena at this pose");
+    for (std::size_t j = 0; j < outlines.size(); ++j) {
+      if (outlines[j].empty()) continue;
+      // Loads whose circumscribed circles are apart cannot overlap (a cheap first test).
+      const double dx = s.loads[j].x_m - l.x_m, dy = s.loads[j].y_m - l.y_m, apart = radii[j] + g.circumradius_m + 1e-9;
+      if (dx * dx + dy * dy > apart * apart) continue;
+      if (convexOverlap(outlines[j], outline)) c.error(line, path, note + "the load overlaps load " + std::to_string(j + 1));
+    }
     outlines.push_back(std::move(outline));
+    radii.push_back(g.circumradius_m);
   }
   return c.ok();
 }
@@ -133,8 +149,10 @@ class Reader {
   void error(const tinyxml2::XMLElement* e, const std::string& path, std::string message) {
     out_.push_back({file_, e ? e->GetLineNum() : 0, path, std::move(message)});
     ok_ = false;
+    ++errors_;
   }
   bool ok() const { return ok_; }
+  int errors() const { return errors_; }
 
   // Rejects attributes not in `allowed`.
   void onlyAttributes(const tinyxml2::XMLElement* e, const std::string& path, std::initializer_list<const char*> allowed) {
@@ -178,12 +196,177 @@ class Reader {
     }
     target = static_cast<Int>(v);
   }
+  // A list of porter counts, "2" or "2,3,4" (commas or spaces), each 2..4.
+  void portersList(const tinyxml2::XMLElement* e, const std::string& path, std::vector<int>& target) {
+    const char* text = e->Attribute("porters");
+    if (!text) {
+      error(e, path, "missing attribute porters");
+      return;
+    }
+    std::vector<int> list;
+    bool good = true;
+    for (const char* c = text; *c && good;) {
+      if (*c == ',' || *c == ' ') {
+        ++c;
+        continue;
+      }
+      good = (*c >= '2' && *c <= '4') && (c[1] == '\0' || c[1] == ',' || c[1] == ' ');
+      if (good) list.push_back(*c - '0');
+      ++c;
+    }
+    if (!good || list.empty()) {
+      error(e, path, std::string("porters must be a list of 2, 3 or 4 (e.g. \"2\" or \"2,3,4\"), got \"") + text + "\"");
+      return;
+    }
+    target = std::move(list);
+  }
+  // A region given by xmin, xmax, ymin, ymax (all four required), inside `arena` and not empty.
+  bool region(const tinyxml2::XMLElement* e, const std::string& path, const Region& arena, Region& target) {
+    const int before = errors_;
+    number(e, path, "xmin", target.xmin_m, true);
+    number(e, path, "xmax", target.xmax_m, true);
+    number(e, path, "ymin", target.ymin_m, true);
+    number(e, path, "ymax", target.ymax_m, true);
+    if (errors_ == before && !(target.xmin_m < target.xmax_m && target.ymin_m < target.ymax_m))
+      error(e, path, "the region needs xmin < xmax and ymin < ymax");
+    else if (errors_ == before && !(target.xmin_m >= arena.xmin_m && target.xmax_m <= arena.xmax_m && target.ymin_m >= arena.ymin_m &&
+                      target.ymax_m <= arena.ymax_m))
+      error(e, path, "the region must lie inside the arena");
+    return errors_ == before;
+  }
 
  private:
   bt::Diagnostics& out_;
   const std::string& file_;
   bool ok_ = true;
+  int errors_ = 0;
 };
+
+// <Wall side=".." spacing=".." from=".." to=".."/> inside <Nest>.
+void readNestWall(Reader& rd, const tinyxml2::XMLElement* e, const std::string& path, Scenario& s, Origins& at) {
+  rd.onlyAttributes(e, path, {"side", "spacing", "from", "to"});
+  NestWallSpec wall;
+  const char* side = e->Attribute("side");
+  const std::string sideText = side ? side : "";
+  if (sideText == "west") wall.side = WallSide::West;
+  else if (sideText == "east") wall.side = WallSide::East;
+  else if (sideText == "south") wall.side = WallSide::South;
+  else if (sideText == "north") wall.side = WallSide::North;
+  else {
+    rd.error(e, path, side ? "side must be west, east, south or north, got \"" + sideText + "\"" : "missing attribute side");
+    return;
+  }
+  const bool vertical = wall.side == WallSide::West || wall.side == WallSide::East;
+  const double half = (vertical ? s.arena_height_m : s.arena_width_m) / 2;
+  wall.from_m = -half;
+  wall.to_m = half;
+  const int before = rd.errors();
+  rd.number(e, path, "spacing", wall.spacing_m);
+  rd.number(e, path, "from", wall.from_m);
+  rd.number(e, path, "to", wall.to_m);
+  if (rd.errors() != before) return;
+  if (!(wall.spacing_m >= 0.1)) {
+    rd.error(e, path, "spacing must be at least 0.1 m, got " + formatShortest(wall.spacing_m));
+    return;
+  }
+  if (!(wall.from_m >= -half && wall.to_m <= half && wall.from_m <= wall.to_m)) {
+    rd.error(e, path, "from and to must lie on the wall (" + formatShortest(-half) + " to " + formatShortest(half) +
+                          " m) with from <= to");
+    return;
+  }
+  if ((wall.to_m - wall.from_m) / wall.spacing_m > 10000) {
+    rd.error(e, path, "too many markers: at most 10000 per wall");
+    return;
+  }
+  const std::vector<bt::Vec2> markers = wallMarkers(s, wall);
+  if (markers.empty()) {
+    rd.error(e, path, "the segment is shorter than the spacing: no marker fits");
+    return;
+  }
+  for (const bt::Vec2& m : markers) {
+    s.nest_markers.push_back(m);
+    at.markers.push_back(e->GetLineNum());
+  }
+}
+
+void addGenerated(const tinyxml2::XMLElement* e, const std::string& path, const std::vector<LoadSpec>& loads,
+                  std::size_t from, Scenario& s, Origins& at, const std::string& what) {
+  // <Load> lines before any generated load keep their own paths: pad the lists first.
+  at.loads.resize(from, 0);
+  at.loadPaths.resize(from);
+  at.loadNotes.resize(from);
+  for (std::size_t k = from; k < loads.size(); ++k) {
+    at.loads.push_back(e->GetLineNum());
+    at.loadPaths.push_back(path);
+    at.loadNotes.push_back("load " + std::to_string(k + 1) + " (" + what + " " + std::to_string(k - from + 1) + "): ");
+  }
+  s.loads = loads;
+}
+
+// <LoadGrid porters=".." columns=".." rows=".." xmin=".." xmax=".." ymin=".." ymax=".." angle=".."/>
+void readLoadGrid(Reader& rd, const tinyxml2::XMLElement* e, const std::string& path, Scenario& s, Origins& at) {
+  rd.onlyAttributes(e, path, {"porters", "columns", "rows", "xmin", "xmax", "ymin", "ymax", "angle"});
+  const int before = rd.errors();
+  LoadGridSpec grid;
+  grid.columns = 0;
+  grid.rows = 0;
+  rd.portersList(e, path, grid.porters);
+  rd.integer(e, path, "columns", grid.columns, true);
+  rd.integer(e, path, "rows", grid.rows, true);
+  rd.number(e, path, "angle", grid.angle_rad);
+  const bool inArena = rd.region(e, path, s.arena(), grid.region);
+  if (rd.errors() != before || !inArena) return;
+  if (grid.columns < 1 || grid.rows < 1 ||
+      static_cast<long long>(grid.columns) * grid.rows > static_cast<long long>(kMaxLoads)) {
+    rd.error(e, path, "columns and rows must be at least 1, with columns x rows at most " + std::to_string(kMaxLoads) +
+                          ", got " + std::to_string(grid.columns) + " x " + std::to_string(grid.rows));
+    return;
+  }
+  std::vector<LoadSpec> loads = s.loads;
+  const std::size_t from = loads.size();
+  for (const LoadSpec& l : gridLoads(grid)) loads.push_back(l);
+  addGenerated(e, path, loads, from, s, at, "grid load");
+}
+
+// <LoadScatter porters=".." count=".." xmin=".." xmax=".." ymin=".." ymax=".." angle="..|random" gap=".." seed=".."/>
+void readLoadScatter(Reader& rd, const tinyxml2::XMLElement* e, const std::string& path, std::uint64_t ordinal,
+                     Scenario& s, Origins& at) {
+  rd.onlyAttributes(e, path, {"porters", "count", "xmin", "xmax", "ymin", "ymax", "angle", "gap", "seed"});
+  const int before = rd.errors();
+  LoadScatterSpec sc;
+  sc.count = 0;
+  sc.seed = s.seed;
+  sc.ordinal = ordinal;
+  rd.portersList(e, path, sc.porters);
+  rd.integer(e, path, "count", sc.count, true);
+  if (const char* angle = e->Attribute("angle"); angle && std::string(angle) == "random")
+    sc.random_angle = true;
+  else
+    rd.number(e, path, "angle", sc.angle_rad);
+  rd.number(e, path, "gap", sc.gap_m);
+  rd.integer(e, path, "seed", sc.seed);
+  const bool inArena = rd.region(e, path, s.arena(), sc.region);
+  if (rd.errors() != before || !inArena) return;
+  if (sc.count < 1 || static_cast<std::size_t>(sc.count) > kMaxLoads) {
+    rd.error(e, path, "count must be 1.." + std::to_string(kMaxLoads) + ", got " + std::to_string(sc.count));
+    return;
+  }
+  if (!(sc.gap_m >= 0.0)) {
+    rd.error(e, path, "gap must be at least 0 m, got " + formatShortest(sc.gap_m));
+    return;
+  }
+  std::vector<LoadSpec> loads = s.loads;
+  const std::size_t from = loads.size();
+  const int placed = scatterLoads(sc, s, loads);
+  if (placed < sc.count) {
+    rd.error(e, path, "cannot place load " + std::to_string(placed + 1) + " of " + std::to_string(sc.count) +
+                          ": no free place in " + std::to_string(kScatterDraws) +
+                          " draws (the region is too small for this many loads " + formatShortest(sc.gap_m) +
+                          " m apart)");
+    return;
+  }
+  addGenerated(e, path, loads, from, s, at, "scattered load");
+}
 
 }  // namespace
 
@@ -211,13 +394,26 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
   if (const char* name = root->Attribute("name")) s.name = name;
   rd.integer(root, "/Scenario", "seed", s.seed);
 
+  // The arena first: <Wall>, <LoadGrid> and <LoadScatter> place things in it wherever it is
+  // written (its own errors are reported where it is read, below).
+  if (const tinyxml2::XMLElement* arena = root->FirstChildElement("Arena")) {
+    bt::Diagnostics ignored;
+    Reader quiet(ignored, file);
+    double w = s.arena_width_m, h = s.arena_height_m;
+    quiet.number(arena, "", "width", w);
+    quiet.number(arena, "", "height", h);
+    if (w >= 1.0 && w <= 100.0 && h >= 1.0 && h <= 100.0) {
+      s.arena_width_m = w;
+      s.arena_height_m = h;
+    }
+  }
   bool explicitMarkers = false;
   std::map<std::string, int> seen;
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     const int count = ++seen[tag];
     const std::string path = "/Scenario/" + tag + (tag == "Load" ? "[" + std::to_string(count) + "]" : "");
-    if (tag != "Load" && count > 1) {
+    if (tag != "Load" && tag != "LoadGrid" && tag != "LoadScatter" && count > 1) {
       rd.error(e, path, "<" + tag + "> may appear only once");
       continue;
     }
@@ -233,8 +429,14 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
       int k = 0;
       for (const tinyxml2::XMLElement* m = e->FirstChildElement(); m; m = m->NextSiblingElement()) {
         const std::string mpath = path + "/" + m->Name() + "[" + std::to_string(++k) + "]";
+        if (std::string(m->Name()) == "Wall") {
+          if (!explicitMarkers) s.nest_markers.clear();
+          explicitMarkers = true;
+          readNestWall(rd, m, mpath, s, at);
+          continue;
+        }
         if (std::string(m->Name()) != "Marker") {
-          rd.error(m, mpath, "unknown element <" + std::string(m->Name()) + "> (expected <Marker>)");
+          rd.error(m, mpath, "unknown element <" + std::string(m->Name()) + "> (expected <Marker> or <Wall>)");
           continue;
         }
         if (!explicitMarkers) s.nest_markers.clear();
@@ -268,8 +470,17 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
       rd.number(e, path, "angle", l.angle_rad);
       s.loads.push_back(l);
       at.loads.push_back(e->GetLineNum());
+      at.loadPaths.push_back(path);
+      at.loadNotes.emplace_back();
+    } else if (tag == "LoadGrid" || tag == "LoadScatter") {
+      const std::string gpath = path + "[" + std::to_string(count) + "]";
+      if (tag == "LoadGrid")
+        readLoadGrid(rd, e, gpath, s, at);
+      else
+        readLoadScatter(rd, e, gpath, static_cast<std::uint64_t>(count - 1), s, at);
     } else {
-      rd.error(e, path, "unknown element <" + tag + "> (expected <Arena>, <Nest>, <Robots>, <Times> or <Load>)");
+      rd.error(e, path,
+               "unknown element <" + tag + "> (expected <Arena>, <Nest>, <Robots>, <Times>, <Load>, <LoadGrid> or <LoadScatter>)");
     }
   }
   if (!explicitMarkers) s.nest_markers = defaultNestMarkers(s.arena_width_m, s.arena_height_m);

@@ -10,7 +10,9 @@
 #include "bt/random.h"
 #include "nodes/robot_blackboard.h"
 #include "nodes/robot_io.h"
+#include "sim/box2d_timer.h"
 #include "sim/kinematics.h"
+#include "sim/placement.h"
 
 namespace swarmbt::sim {
 namespace {
@@ -20,48 +22,8 @@ constexpr uint16 kWallBits = 0x0001;
 constexpr uint16 kRobotBits = 0x0002;
 constexpr uint16 kLoadBits = 0x0004;
 
-// Random streams derived from the run seed (docs/simulator.md).
-constexpr std::uint64_t kPlacementStream = 0x5053494d504c4143ULL;  // "PSIMPLAC"
-
-constexpr double kPlacementGap_m = 0.02;
-constexpr int kPlacementAttempts = 10000;
-
 b2Vec2 toB2(bt::Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
 bt::Vec2 fromB2(b2Vec2 v) { return {static_cast<double>(v.x), static_cast<double>(v.y)}; }
-
-// Robots placed one after another at uniformly drawn free places of the start region.
-std::vector<RobotPlacement> randomPlacement(const Scenario& s, std::uint64_t seed) {
-  bt::Rng rng(bt::Rng::derive(seed, kPlacementStream));
-  const double minDistance = 2.0 * kRobotRadius_m + kPlacementGap_m;
-  const Region& r = s.start;
-  std::vector<RobotPlacement> out;
-  auto isFree = [&](double x, double y) {
-    for (const RobotPlacement& p : out)
-      if ((p.x_m - x) * (p.x_m - x) + (p.y_m - y) * (p.y_m - y) < minDistance * minDistance) return false;
-    return true;
-  };
-  for (int i = 0; i < s.robots; ++i) {
-    RobotPlacement p;
-    bool placed = false;
-    for (int attempt = 0; attempt < kPlacementAttempts && !placed; ++attempt) {
-      p.x_m = rng.uniform(r.xmin_m, r.xmax_m);
-      p.y_m = rng.uniform(r.ymin_m, r.ymax_m);
-      placed = isFree(p.x_m, p.y_m);
-    }
-    // Unlucky draws in a crowded region: the first free place of a scan (never reached for
-    // regions that pass checkScenario in practice; it keeps the result defined).
-    for (double y = r.ymin_m; !placed && y <= r.ymax_m; y += minDistance / 2)
-      for (double x = r.xmin_m; !placed && x <= r.xmax_m; x += minDistance / 2)
-        if (isFree(x, y)) {
-          p.x_m = x;
-          p.y_m = y;
-          placed = true;
-        }
-    p.theta_rad = rng.uniform(-std::numbers::pi, std::numbers::pi);
-    out.push_back(p);
-  }
-  return out;
-}
 
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
@@ -80,6 +42,7 @@ World::World(const Scenario& scenario, const std::vector<RobotPlacement>& robots
 World::~World() = default;
 
 void World::build(const std::vector<RobotPlacement>& placements) {
+  static_cast<void>(box2dClockOff());  // links sim/box2d_timer.cpp: no profiling clock in Step
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetContinuousPhysics(false);  // 0.2 m/s at 30 Hz: no tunnelling through solid walls
 
@@ -143,8 +106,9 @@ void World::build(const std::vector<RobotPlacement>& placements) {
     r.toBody = Rotation(-p.theta_rad);
     r.fromHeading = Rotation(r.state.heading_rad);
   }
-  near_.assign(n * n, 0);
-  heard_.assign(n * n, 0);
+  near_.clear(n);
+  heard_.clear(n);
+  buildSpatialIndex();
 
   // Loads: static while resting, dynamic while carried.
   loads_.resize(scenario_.loads.size());
@@ -258,8 +222,8 @@ void World::communicate() {
     int count = 0;
     if (l != 0) {
       count = 1;
-      for (std::size_t j = 0; j < n; ++j)
-        if (j != i && near(i, j) && robots_[j].state.load_seen == l) ++count;
+      for (const std::uint32_t j : neighbours(i))
+        if (robots_[j].state.load_seen == l) ++count;
     }
     group[i] = (l != 0 && count >= robots_[i].multiplicity) ? l : 0;
   }
@@ -272,8 +236,8 @@ void World::communicate() {
     double p = s.pvote;
     bt::Vec2 v = s.vvote;
     if (s.group != 0)
-      for (std::size_t j = 0; j < n; ++j)
-        if (j != i && near(i, j) && robots_[j].state.group == s.group) {
+      for (const std::uint32_t j : neighbours(i))
+        if (robots_[j].state.group == s.group) {
           p += robots_[j].state.pvote;
           v = v + robots_[j].state.vvote;
         }
@@ -287,17 +251,20 @@ void World::communicate() {
 
 void World::act() {
   // Platforms, a load at a time: its porters move their platforms together or not at all.
+  // A resting load's group (platform down, g = its id), counted in one pass over the robots.
+  std::vector<std::size_t> members(loads_.size(), 0);
+  std::vector<unsigned char> allLift(loads_.size(), 1);
+  for (const Robot& r : robots_)
+    if (!r.state.platform_up && r.state.group > 0 && static_cast<std::size_t>(r.state.group) <= loads_.size()) {
+      const std::size_t k = static_cast<std::size_t>(r.state.group) - 1;  // load ids are 1..k in order
+      ++members[k];
+      allLift[k] = allLift[k] && r.state.pgoal > 0.0;
+    }
   for (std::size_t k = 0; k < loads_.size(); ++k) {
     Load& l = loads_[k];
     if (l.state.status == LoadStatus::Resting) {
-      std::size_t members = 0;
-      bool allLift = true;
-      for (const Robot& r : robots_)
-        if (!r.state.platform_up && r.state.group == l.state.id) {
-          ++members;
-          allLift = allLift && r.state.pgoal > 0.0;
-        }
-      if (members == static_cast<std::size_t>(l.state.geometry.porters) && allLift) lift(k);
+      // lift() changes only this load's group, so the counts of the later loads stay right.
+      if (members[k] == static_cast<std::size_t>(l.state.geometry.porters) && allLift[k]) lift(k);
     } else if (l.state.status == LoadStatus::Carried) {
       bool allLower = true;
       for (int p : l.state.porters) allLower = allLower && robots_[static_cast<std::size_t>(p)].state.pgoal < 0.0;

@@ -11,6 +11,7 @@
 #include "sim/percept.h"
 #include "sim/rotation.h"
 #include "sim/scenario.h"
+#include "sim/spatial_grid.h"
 #include "sim/stage_times.h"
 
 class b2World;
@@ -111,6 +112,10 @@ class World {
   const Percept& percept(std::size_t i) const { return robots_[i].percept; }
   std::size_t loadCount() const { return loads_.size(); }
   const LoadState& load(std::size_t i) const { return loads_[i].state; }
+  /// The robots within r_bcam = r_comms of robot i at the latest sensing, ascending index.
+  std::span<const std::uint32_t> neighbours(std::size_t i) const { return near_.of(i); }
+  /// The robots whose message of the previous step robot i received, ascending index.
+  std::span<const std::uint32_t> heardFrom(std::size_t i) const { return heard_.of(i); }
 
   /// Stage timing (off by default; it costs a few clock reads per step).
   void enableTiming(bool on) { timing_ = on; }
@@ -144,8 +149,8 @@ class World {
   void senseCamera(std::size_t i);
   void lift(std::size_t load);
   void lower(std::size_t load);
-  bool near(std::size_t i, std::size_t j) const { return near_[i * robots_.size() + j] != 0; }
-  bool heard(std::size_t i, std::size_t j) const { return heard_[i * robots_.size() + j] != 0; }
+  void buildSpatialIndex();  // the grids' cells; nest markers filed (world_sensing.cpp)
+  void indexLoads();         // loadGrid_ from the loads' current poses
 
   Scenario scenario_;
   std::unique_ptr<b2World> world_;
@@ -153,8 +158,10 @@ class World {
   std::array<b2Fixture*, 4> wallFixtures_{};  // west, east, south, north
   std::vector<Robot> robots_;
   std::vector<Load> loads_;
-  std::vector<unsigned char> near_;   // N x N: within r_bcam = r_comms now
-  std::vector<unsigned char> heard_;  // N x N: message of the previous step received
+  NeighbourLists near_;   // within r_bcam = r_comms now
+  NeighbourLists heard_;  // message of the previous step received
+  SpatialGrid robotGrid_, loadGrid_, nestGrid_;  // docs/simulator.md: spatial index
+  std::vector<bt::Vec2> positions_;              // robot centres at the latest sensing
   std::vector<b2Fixture*> candidates_;  // scratch for the ray casts
   long steps_ = 0;        // control steps done (physics() counts them)
   long scoreStart_ = 0;   // steps_ when the scoring began

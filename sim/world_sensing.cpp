@@ -1,6 +1,8 @@
 // The sense stage of World (SPEC §4, §7): distance sensors by Box2D ray casts against the
 // few fixtures a direct pre-check finds near the robot; body cameras, nest markers, the
-// platform camera and the message-derived counts by direct computation.
+// platform camera and the message-derived counts by direct computation. Candidates come from
+// the spatial index (sim/spatial_grid.h), always in ascending index order, so that every sum
+// and every tie is taken as a loop over all robots, loads or markers would take it.
 #include <box2d/box2d.h>
 
 #include <algorithm>
@@ -34,7 +36,30 @@ const std::array<bt::Vec2, kProxSensors>& sensorAngles() {
   return table;
 }
 
+// Loads are filed in every cell within this reach of their centre beyond their circumradius:
+// the platform camera's and the distance sensors' pre-checks never look farther.
+constexpr double kLoadReach_m = std::max(kCameraReach_m, kRobotRadius_m + kProxRange_m);
+
 }  // namespace
+
+void World::buildSpatialIndex() {
+  const Region a = scenario_.arena();
+  robotGrid_.reset(a, kCameraRange_m);  // neighbours are within one cell in each direction
+  loadGrid_.reset(a, kCameraRange_m);
+  nestGrid_.reset(a, kCameraRange_m);
+  nestGrid_.buildPoints(scenario_.nest_markers);
+  positions_.resize(robots_.size());
+}
+
+void World::indexLoads() {
+  std::vector<SpatialGrid::Box> boxes(loads_.size());
+  for (std::size_t k = 0; k < loads_.size(); ++k) {
+    const LoadState& l = loads_[k].state;
+    const double reach = l.geometry.circumradius_m + kLoadReach_m;
+    boxes[k] = {l.position_m.x - reach, l.position_m.y - reach, l.position_m.x + reach, l.position_m.y + reach};
+  }
+  loadGrid_.buildBoxes(boxes);
+}
 
 void World::sense() {
   const std::size_t n = robots_.size();
@@ -52,16 +77,10 @@ void World::sense() {
   }
   const auto& sensorAngle = sensorAngles();
   // Who sees (and hears) whom: centre distance within 1 m.
-  const double range2 = kCameraRange_m * kCameraRange_m;
-  for (std::size_t i = 0; i < n; ++i) {
-    near_[i * n + i] = 0;
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const bt::Vec2 d = robots_[j].state.position_m - robots_[i].state.position_m;
-      const unsigned char v = (d.x * d.x + d.y * d.y) <= range2 ? 1 : 0;
-      near_[i * n + j] = v;
-      near_[j * n + i] = v;
-    }
-  }
+  for (std::size_t i = 0; i < n; ++i) positions_[i] = robots_[i].state.position_m;
+  robotGrid_.buildPoints(positions_);
+  near_.build(positions_, kCameraRange_m, robotGrid_);
+  indexLoads();
 
   for (std::size_t i = 0; i < n; ++i) {
     Robot& r = robots_[i];
@@ -83,15 +102,20 @@ void World::sense() {
     p.recruiters = 0;
     p.porters = 0;
     bt::Vec2 attr, recr;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (heard(i, j) && s.group > 0 && robots_[j].state.group == s.group) ++p.porters;
-      if (!near(i, j)) continue;
+    const std::span<const std::uint32_t> heard = heard_.of(i);
+    if (s.group > 0)
+      for (const std::uint32_t j : heard)
+        if (robots_[j].state.group == s.group) ++p.porters;
+    auto h = heard.begin();  // both lists ascend: walk them together
+    for (const std::uint32_t j : near_.of(i)) {
       const bt::Vec2 d = robots_[j].state.position_m - s.position_m;
       const double range = fastLength(d);
       const bt::Vec2 term = range > 0 ? (1.0 / (1.0 + range)) * (1.0 / range) * d : bt::Vec2{};
       ++p.neighbours;
       attr = attr + term;
-      if (heard(i, j) && robots_[j].messageLoad != 0 && robots_[j].state.group == 0) {
+      while (h != heard.end() && *h < j) ++h;
+      const bool heardJ = h != heard.end() && *h == j;
+      if (heardJ && robots_[j].messageLoad != 0 && robots_[j].state.group == 0) {
         ++p.recruiters;
         recr = recr + term;
       }
@@ -99,17 +123,20 @@ void World::sense() {
     p.vattr = p.neighbours > 0 ? toHeading(attr) : bt::Vec2{1.0, 0.0};
     p.vrecr = p.recruiters > 0 ? toHeading(recr) : bt::Vec2{1.0, 0.0};
 
-    // Nest: the nearest marker within r_bcam.
+    // Nest: the nearest marker within r_bcam (of equally near ones the first). The grid
+    // gives every marker within 1 m; a farther nearest one would not be seen anyway.
     double best2 = std::numeric_limits<double>::infinity();
+    std::uint32_t bestMarker = 0;
     bt::Vec2 toMarker;
-    for (const bt::Vec2& m : scenario_.nest_markers) {
-      const bt::Vec2 d = m - s.position_m;
+    nestGrid_.forEachNear(s.position_m, kCameraRange_m, [&](std::uint32_t k) {
+      const bt::Vec2 d = scenario_.nest_markers[k] - s.position_m;
       const double range2 = d.x * d.x + d.y * d.y;
-      if (range2 < best2) {
+      if (range2 < best2 || (range2 == best2 && k < bestMarker)) {
         best2 = range2;
+        bestMarker = k;
         toMarker = d;
       }
-    }
+    });
     const double best = std::sqrt(best2);
     p.nest_seen = best <= kCameraRange_m;
     p.nest_range_m = p.nest_seen ? best : 0.0;
@@ -127,18 +154,18 @@ void World::sense() {
   // Coverage of the lifting points (SPEC §10): a robot's camera sees the marker, or the load
   // is carried.
   if (scoring_) {
+    std::vector<std::size_t> first(loads_.size() + 1, 0);  // load k's points: first[k] ..
+    for (std::size_t k = 0; k < loads_.size(); ++k) first[k + 1] = first[k] + loads_[k].state.cover_s.size();
+    std::vector<unsigned char> seen(first.back(), 0);
+    for (const Robot& r : robots_)
+      if (r.percept.seen_load >= 0 && r.percept.lifting_point >= 0)
+        seen[first[static_cast<std::size_t>(r.percept.seen_load)] + static_cast<std::size_t>(r.percept.lifting_point)] = 1;
     for (std::size_t k = 0; k < loads_.size(); ++k) {
       Load& l = loads_[k];
       if (l.state.status == LoadStatus::Delivered) continue;
-      const std::size_t points = l.state.cover_s.size();
-      for (std::size_t q = 0; q < points; ++q) {
-        bool covered = l.state.status == LoadStatus::Carried;
-        for (std::size_t i = 0; i < n && !covered; ++i) {
-          const Percept& p = robots_[i].percept;
-          covered = p.seen_load == static_cast<int>(k) && p.lifting_point == static_cast<int>(q);
-        }
-        if (covered) l.state.cover_s[q] = static_cast<double>(++l.coverSteps[q]) / kControlRate_hz;
-      }
+      for (std::size_t q = 0; q < l.state.cover_s.size(); ++q)
+        if (l.state.status == LoadStatus::Carried || seen[first[k] + q] != 0)
+          l.state.cover_s[q] = static_cast<double>(++l.coverSteps[q]) / kControlRate_hz;
     }
   }
 }
@@ -156,15 +183,14 @@ void World::senseProximity(std::size_t i) {
   if (s.position_m.x + reach > a.xmax_m) candidates_.push_back(wallFixtures_[1]);
   if (s.position_m.y - reach < a.ymin_m) candidates_.push_back(wallFixtures_[2]);
   if (s.position_m.y + reach > a.ymax_m) candidates_.push_back(wallFixtures_[3]);
-  const double robotReach = reach + kRobotRadius_m;
-  for (std::size_t j = 0; j < robots_.size(); ++j) {
-    if (j == i) continue;
+  const double robotReach = reach + kRobotRadius_m;  // < r_bcam: every such robot is a neighbour
+  for (const std::uint32_t j : near_.of(i)) {
     const bt::Vec2 d = robots_[j].state.position_m - s.position_m;
     if (std::abs(d.x) < robotReach && std::abs(d.y) < robotReach && d.x * d.x + d.y * d.y < robotReach * robotReach)
       candidates_.push_back(robots_[j].fixture);
   }
   if (s.platform_up) {  // loads other than the one carried (SPEC §7)
-    for (std::size_t k = 0; k < loads_.size(); ++k) {
+    for (const std::uint32_t k : loadGrid_.cellAt(s.position_m)) {
       const Load& l = loads_[k];
       if (static_cast<int>(k) == s.carrying || l.state.status == LoadStatus::Delivered) continue;
       double xmin = l.outline[0].x, xmax = xmin, ymin = l.outline[0].y, ymax = ymin;
@@ -218,7 +244,7 @@ void World::senseCamera(std::size_t i) {
   bt::Vec2 bestDir;
   std::array<bt::Vec2, 4> square;
   for (int c = 0; c < 4; ++c) square[static_cast<std::size_t>(c)] = s.position_m + r.cameraCorner[static_cast<std::size_t>(c)];
-  for (std::size_t k = 0; k < loads_.size(); ++k) {
+  for (const std::uint32_t k : loadGrid_.cellAt(s.position_m)) {  // ascending, as all loads
     const Load& l = loads_[k];
     if (l.state.status == LoadStatus::Delivered) continue;
     const bt::Vec2 toLoad = l.state.position_m - s.position_m;

@@ -1,5 +1,6 @@
 #include "viz/replay.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "bt/file_io.h"
@@ -45,7 +46,7 @@ std::string expand(std::string_view page, const std::vector<Field>& fields) {
 
 /// The trace as the page's script reads it: per step, robots as a flat [x,y,heading,platform,
 /// group, ...] list and loads as [x,y,angle,state, ...], metres and radians to 3 decimals.
-bt::Json traceData(const Trace& trace) {
+bt::Json traceData(const Trace& trace, const std::vector<std::size_t>& kept) {
   const TraceHeader& h = trace.header;
   const SceneLayout L = sceneLayout(h);
   auto rounded = [](double v, int decimals) { return bt::jsonNumber(roundTo(v, decimals)); };
@@ -66,7 +67,8 @@ bt::Json traceData(const Trace& trace) {
   for (const double o : kLoadFillOpacity) data["loadFillOpacity"].push_back(rounded(o, 2));
   bt::Json times = bt::Json::array(), control = bt::Json::array(), robots = bt::Json::array(),
            loads = bt::Json::array();
-  for (const TraceStep& step : trace.steps) {
+  for (const std::size_t k : kept) {
+    const TraceStep& step = trace.steps[k];
     times.push_back(rounded(step.t_s, 4));
     control.push_back(step.control ? 1 : 0);
     bt::Json r = bt::Json::array();
@@ -94,7 +96,7 @@ bt::Json traceData(const Trace& trace) {
   return data;
 }
 
-std::string infoLine(const Trace& trace) {
+std::string infoLine(const Trace& trace, std::size_t kept) {
   const TraceHeader& h = trace.header;
   std::string info = (h.scenario.empty() ? std::string("run") : "scenario " + h.scenario) + ", seed " +
                      std::to_string(h.seed) + ", control period " + formatNumber(h.control_period_s, 4) + " s";
@@ -104,17 +106,32 @@ std::string infoLine(const Trace& trace) {
     info += "; fitness " + formatNumber(trace.summary->fitness, 3) + " (normalised " +
             formatNumber(trace.summary->normalised, 3) + "), lifted " + std::to_string(trace.summary->lifted) +
             ", delivered " + std::to_string(trace.summary->delivered);
+  if (kept < trace.steps.size())
+    info += "; " + std::to_string(kept) + " of the " + std::to_string(trace.steps.size()) + " steps shown";
   return info;
 }
 
 }  // namespace
 
+std::vector<std::size_t> replaySteps(const Trace& trace) {
+  const std::size_t n = trace.steps.size();
+  const std::size_t robots = std::max<std::size_t>(static_cast<std::size_t>(std::max(trace.header.robots, 0)), 1);
+  std::size_t stride = 1;
+  auto keptWith = [&](std::size_t k) { return n == 0 ? 0 : (n - 1) / k + 1 + ((n - 1) % k != 0 ? 1 : 0); };
+  while (keptWith(stride) * robots > kReplayMaxRobotSteps && keptWith(stride) > 2) ++stride;
+  std::vector<std::size_t> kept;
+  for (std::size_t k = 0; k < n; k += stride) kept.push_back(k);
+  if (n > 0 && kept.back() != n - 1) kept.push_back(n - 1);
+  return kept;
+}
+
 std::string replayHtml(const Trace& trace, const std::string& title) {
+  const std::vector<std::size_t> kept = replaySteps(trace);
   return expand(replayTemplate(), {{"{{TITLE}}", xmlEscape("swarmbt replay: " + title)},
-                                    {"{{INFO}}", xmlEscape(infoLine(trace))},
-                                    {"{{LAST_STEP}}", std::to_string(trace.steps.size() - 1)},
+                                    {"{{INFO}}", xmlEscape(infoLine(trace, kept.size()))},
+                                    {"{{LAST_STEP}}", std::to_string(kept.size() - 1)},
                                     {"{{SCENE}}", sceneSvg(trace, 0, false)},
-                                    {"{{DATA}}", bt::jsonTextForHtml(traceData(trace))}});
+                                    {"{{DATA}}", bt::jsonTextForHtml(traceData(trace, kept))}});
 }
 
 bool writeReplay(const Trace& trace, const std::string& path, std::string* error) {

@@ -120,6 +120,31 @@ TEST(ReplayPage, AThesisLengthRunOfSixteenRobotsIsSmallEnoughToMail) {
   EXPECT_LT(html.size(), 1'500'000u) << "the issue asks for well under 5 MB";
 }
 
+TEST(ReplayPage, ALongRunOfAThousandRobotsKeepsEveryFourthStepAndTheLast) {
+  Trace trace;
+  trace.header.robots = 1024;
+  trace.steps.resize(1300);
+  for (std::size_t k = 0; k < trace.steps.size(); ++k) trace.steps[k].t_s = 0.1 * static_cast<double>(k + 1);
+  const std::vector<std::size_t> kept = replaySteps(trace);
+  ASSERT_EQ(kept.size(), 326u);  // stride 3 would keep 434 x 1024 > kReplayMaxRobotSteps
+  EXPECT_LE(kept.size() * 1024, kReplayMaxRobotSteps);
+  for (std::size_t f = 0; f + 1 < kept.size(); ++f) EXPECT_EQ(kept[f], 4 * f);
+  EXPECT_EQ(kept.back(), 1299u);
+  // Sixteen robots keep every step (the page is the same as before issue 14).
+  trace.header.robots = 16;
+  EXPECT_EQ(replaySteps(trace).size(), 1300u);
+  // The page embeds the kept steps and says so.
+  const Trace small = load({.robots = 400, .loads = 2, .duration_s = 130, .t_explore_s = 10});
+  const std::string html = replayHtml(small, "big");
+  const bt::Json data = embeddedData(html);
+  ASSERT_EQ(data["t"].size(), 651u);  // 1300 x 400 > 400,000: every second step and the last
+  EXPECT_EQ(data["t"][1].get<double>(), 0.3);
+  EXPECT_EQ(data["t"][650].get<double>(), 130.0);
+  EXPECT_EQ(data["R"][1].size(), 5u * 400u);
+  EXPECT_NE(html.find("651 of the 1300 steps shown"), std::string::npos);
+  EXPECT_NE(html.find("max=\"650\""), std::string::npos);
+}
+
 TEST(ReplayPage, ScenarioNamesCannotBreakOutOfTheScript) {
   Trace trace = load();
   trace.header.scenario = "</script><script>alert(1)</script>{{DATA}}";

@@ -1,0 +1,102 @@
+#include "sim/spatial_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmbt::sim {
+
+void SpatialGrid::reset(const Region& region, double cell_m) {
+  x0_m_ = region.xmin_m;
+  y0_m_ = region.ymin_m;
+  invCell_ = 1.0 / cell_m;
+  columns_ = std::max(1, static_cast<int>(std::ceil((region.xmax_m - region.xmin_m) * invCell_)));
+  rows_ = std::max(1, static_cast<int>(std::ceil((region.ymax_m - region.ymin_m) * invCell_)));
+  start_.assign(static_cast<std::size_t>(columns_) * static_cast<std::size_t>(rows_) + 1, 0);
+  items_.clear();
+}
+
+int SpatialGrid::column(double x) const {
+  const double c = std::floor((x - x0_m_) * invCell_);
+  return c < 0 ? 0 : c >= columns_ ? columns_ - 1 : static_cast<int>(c);  // NaN: the last column
+}
+
+int SpatialGrid::row(double y) const {
+  const double r = std::floor((y - y0_m_) * invCell_);
+  return r < 0 ? 0 : r >= rows_ ? rows_ - 1 : static_cast<int>(r);
+}
+
+void SpatialGrid::fill(std::size_t count) {
+  // Counting sort: offsets from the counts, then every item in ascending order into its cells.
+  const std::size_t cells = start_.size() - 1;
+  std::uint32_t sum = 0;
+  for (std::size_t c = 0; c < cells; ++c) {
+    start_[c] = sum;
+    sum += counts_[c];
+  }
+  start_[cells] = sum;
+  items_.resize(sum);
+  std::copy(start_.begin(), start_.end() - 1, counts_.begin());  // next free slot per cell
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto& s = spans_[i];
+    for (int r = s[2]; r <= s[3]; ++r)
+      for (int c = s[0]; c <= s[1]; ++c)
+        items_[counts_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)]++] =
+            static_cast<std::uint32_t>(i);
+  }
+}
+
+void SpatialGrid::buildPoints(std::span<const bt::Vec2> points) {
+  counts_.assign(start_.size() - 1, 0);
+  spans_.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const int c = column(points[i].x), r = row(points[i].y);
+    spans_[i] = {c, c, r, r};
+    ++counts_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)];
+  }
+  fill(points.size());
+}
+
+void SpatialGrid::buildBoxes(std::span<const Box> boxes) {
+  counts_.assign(start_.size() - 1, 0);
+  spans_.resize(boxes.size());
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const Box& b = boxes[i];
+    const std::array<int, 4> s = {column(b.xmin_m), column(b.xmax_m), row(b.ymin_m), row(b.ymax_m)};
+    spans_[i] = s;
+    for (int r = s[2]; r <= s[3]; ++r)
+      for (int c = s[0]; c <= s[1]; ++c)
+        ++counts_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)];
+  }
+  fill(boxes.size());
+}
+
+std::span<const std::uint32_t> SpatialGrid::cellAt(bt::Vec2 p) const {
+  const std::size_t cell =
+      static_cast<std::size_t>(row(p.y)) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(column(p.x));
+  return {items_.data() + start_[cell], items_.data() + start_[cell + 1]};
+}
+
+void NeighbourLists::clear(std::size_t n) {
+  start_.assign(n + 1, 0);
+  list_.clear();
+}
+
+void NeighbourLists::build(std::span<const bt::Vec2> positions, double range_m, const SpatialGrid& grid) {
+  const double range2 = range_m * range_m;
+  const std::size_t n = positions.size();
+  start_.resize(n + 1);
+  list_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    start_[i] = static_cast<std::uint32_t>(list_.size());
+    const bt::Vec2 p = positions[i];
+    grid.forEachNear(p, range_m, [&](std::uint32_t j) {
+      if (j == i) return;
+      const bt::Vec2 d = positions[j] - p;
+      if (d.x * d.x + d.y * d.y <= range2) list_.push_back(j);
+    });
+    std::sort(list_.begin() + start_[i], list_.end());  // cells come row by row
+  }
+  start_[n] = static_cast<std::uint32_t>(list_.size());
+}
+
+}  // namespace swarmbt::sim
