@@ -5,7 +5,8 @@
 // simulated seconds per evaluation and the simulated-to-wall-time ratio ("x_realtime").
 // Swarm size (issue 14): bench_simulation --benchmark_filter='SwarmSecond|Swarm1024'
 //   BM_SwarmSecond/N: one simulated second (10 control steps) of N robots, the thesis scenario
-//   scaled to the same density; "robot_step" is the CPU time per robot and control step.
+//   scaled to the same density, robots spread over the arena; "robot_step" is the CPU time per
+//   robot and control step. BM_SwarmSecondClustered/N: the same with the thesis' start region.
 //   BM_Swarm1024Evaluation: a whole 130 s run of examples/scenarios/swarm1024.xml.
 #include <benchmark/benchmark.h>
 
@@ -160,30 +161,34 @@ BENCHMARK(BM_ControlStep)->Unit(benchmark::kMicrosecond);
 
 namespace {
 
-// The thesis scenario (SPEC §11) scaled to N robots at the same density: an arena of side
-// 5·sqrt(N/16) m, robots starting in the same share of it (x in [0.1, 0.44] of the side from the
-// centre eastwards), 3·N/16 2-porter loads on a grid in the west, markers every metre of the
-// east wall. N = 16 is the thesis scenario itself.
-sim::Scenario scaledThesis(int robots) {
-  if (robots == 16) return sim::thesisScenario();
+// The thesis scenario (SPEC §11) scaled to N robots at the same density of robots and loads
+// per m² of arena: an arena of side 5·sqrt(N/16) m (16 robots per 25 m²), 3·N/16 2-porter
+// loads on a grid in the west (as the thesis' three at x = −1.5), markers every metre of the
+// east wall. `spread`: the robots start anywhere in the arena (0.3 m from the walls), so every
+// robot has the same neighbourhood on average at every N; otherwise they start, as in the
+// thesis, in x in [0.1, 0.44] of the side east of the centre (a cluster 3.3 times as dense,
+// whose inside robots have more neighbours the larger N is).
+sim::Scenario scaledThesis(int robots, bool spread) {
   const double k = std::sqrt(robots / 16.0), half = 2.5 * k;
-  sim::Scenario s;
+  sim::Scenario s = sim::thesisScenario();
   s.name = "thesis x" + std::to_string(robots / 16);
   s.arena_width_m = s.arena_height_m = 2 * half;
   s.robots = robots;
-  s.start = {0.5 * k, 2.2 * k, -2.2 * k, 2.2 * k};
+  s.start = spread ? sim::Region{-half + 0.3, half - 0.3, -half + 0.3, half - 0.3}
+                   : sim::Region{0.5 * k, 2.2 * k, -2.2 * k, 2.2 * k};
+  if (robots == 16) return s;  // the thesis' loads and nest
   s.nest_markers = sim::wallMarkers(s, {sim::WallSide::East, 1.0, -half, half});
   const int columns = static_cast<int>(std::lround(k)), rows = 3 * columns;
   s.loads = sim::gridLoads({{2}, columns, rows, {-half, -half + 2 * k, -2.25 * k, 2.25 * k}, 0.0});
   return s;
 }
 
-// One simulated second of N robots running the reference controller, after 10 s of
-// exploration (set up untimed in every iteration, as an evaluation starts its controller phase).
-void BM_SwarmSecond(benchmark::State& state) {
+// One simulated second of N robots running the reference controller, after 10 s of exploration
+// and 2 s of the controller (set up untimed in every iteration): seconds 12 to 13 of a run.
+void swarmSecond(benchmark::State& state, bool spread) {
   const Controllers& c = controllers();
   const int n = static_cast<int>(state.range(0));
-  const sim::Scenario scenario = scaledThesis(n);
+  const sim::Scenario scenario = scaledThesis(n, spread);
   const auto explore = c.factory(*c.explore), controller = c.factory(*c.transport);
   std::uint64_t seed = 1;
   for (auto _ : state) {
@@ -199,6 +204,7 @@ void BM_SwarmSecond(benchmark::State& state) {
     }
     for (int k = 0; k < 100; ++k) world->step(explorePtrs);
     world->beginScoring();
+    for (int k = 0; k < 20; ++k) world->step(controlPtrs);  // the controller's trees warm
     state.ResumeTiming();
     for (int k = 0; k < 10; ++k) world->step(controlPtrs);
     state.PauseTiming();
@@ -210,12 +216,21 @@ void BM_SwarmSecond(benchmark::State& state) {
   state.counters["robot_step"] =
       benchmark::Counter(10.0 * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
+// The robots spread over the arena: the same density everywhere, at every N.
+void BM_SwarmSecond(benchmark::State& state) { swarmSecond(state, true); }
+// The robots starting in the thesis' start region, scaled: denser, the more so the larger N.
+void BM_SwarmSecondClustered(benchmark::State& state) { swarmSecond(state, false); }
 // Iterations: about 40,000 robot-steps timed at every size.
 BENCHMARK(BM_SwarmSecond)->Arg(16)->Iterations(256)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwarmSecond)->Arg(64)->Iterations(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwarmSecond)->Arg(256)->Iterations(16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwarmSecond)->Arg(1024)->Iterations(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwarmSecond)->Arg(4096)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondClustered)->Arg(16)->Iterations(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondClustered)->Arg(64)->Iterations(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondClustered)->Arg(256)->Iterations(16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondClustered)->Arg(1024)->Iterations(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondClustered)->Arg(4096)->Iterations(2)->Unit(benchmark::kMillisecond);
 
 // A whole run of the shipped 1,024-robot scenario (10 s exploration + 120 s reference
 // controller, 216 loads): "x_realtime" is the simulated seconds per CPU second.

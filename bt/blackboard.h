@@ -92,6 +92,12 @@ class Blackboard {
 
   /// Resets the entries marked resetEachTick and clears the once-per-tick flag.
   void beginTick();
+  /// A hint (Tree::prefetch): starts fetching the values and the entries beginTick resets.
+  void prefetch() const {
+    __builtin_prefetch(scalars_.data());
+    __builtin_prefetch(vectors_.data());
+    for (const std::size_t entry : resetEntries_) __builtin_prefetch(&schema_[entry]);
+  }
   /// Whether an entry of the once-per-tick group was written in this tick.
   bool onceWritten() const { return onceWritten_; }
 

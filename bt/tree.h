@@ -33,6 +33,15 @@ class Tree {
   }
   void setRoot(Node& root) { root_ = &root; }
 
+  /// A hint, no effect on what the tree does: asks the processor to start fetching the tree's
+  /// nodes and blackboard into its caches. A simulator of a thousand robots, whose trees do not
+  /// all fit in the caches, calls it for the next robot's tree while it ticks this one, so that
+  /// the tick does not wait for memory node by node (issue 14).
+  void prefetch() const {
+    for (const auto& node : nodes_) __builtin_prefetch(node.get());
+    blackboard_.prefetch();
+  }
+
   /// One control step: reset the per-tick entries (SPEC §4), then tick the root.
   Status tick() {
     blackboard_.beginTick();

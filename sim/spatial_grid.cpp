@@ -82,21 +82,45 @@ void NeighbourLists::clear(std::size_t n) {
 }
 
 void NeighbourLists::build(std::span<const bt::Vec2> positions, double range_m, const SpatialGrid& grid) {
+  // Each pair once, from its smaller index i (d = p_j − p_i, j > i), in ascending i: robot j
+  // then receives its smaller neighbours in ascending order; only the larger ones, which
+  // come cell by cell, need sorting.
   const double range2 = range_m * range_m;
   const std::size_t n = positions.size();
-  start_.resize(n + 1);
-  list_.clear();
+  count_.assign(n + 1, 0);
+  std::size_t pairs = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    start_[i] = static_cast<std::uint32_t>(list_.size());
     const bt::Vec2 p = positions[i];
+    if (pairs_.size() < pairs + grid.countNear(p, range_m)) pairs_.resize(2 * (pairs + grid.countNear(p, range_m)));
+    // Without branches: whether a candidate is kept is not predictable.
     grid.forEachNear(p, range_m, [&](std::uint32_t j) {
-      if (j == i) return;
       const bt::Vec2 d = positions[j] - p;
-      if (d.x * d.x + d.y * d.y <= range2) list_.push_back(j);
+      const std::uint32_t keep = static_cast<std::uint32_t>(j > i) & static_cast<std::uint32_t>(d.x * d.x + d.y * d.y <= range2);
+      pairs_[pairs] = {static_cast<std::uint32_t>(i), j};
+      pairs += keep;
+      count_[i] += keep;
+      count_[j] += keep;
     });
-    std::sort(list_.begin() + start_[i], list_.end());  // cells come row by row
   }
-  start_[n] = static_cast<std::uint32_t>(list_.size());
+  start_.resize(n + 1);
+  std::uint32_t sum = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    start_[i] = sum;
+    sum += count_[i];
+  }
+  start_[n] = sum;
+  list_.resize(sum);
+  std::copy(start_.begin(), start_.end() - 1, count_.begin());  // next free place per robot
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const auto [i, j] = pairs_[k];
+    list_[count_[j]++] = i;
+    list_[count_[i]++] = j;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    // The smaller neighbours came first, ascending, then the larger ones: sort those.
+    const auto first = list_.begin() + start_[i], last = list_.begin() + start_[i + 1];
+    std::sort(std::partition_point(first, last, [i](std::uint32_t j) { return j < i; }), last);
+  }
 }
 
 }  // namespace swarmbt::sim

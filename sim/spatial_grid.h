@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "bt/vec2.h"
@@ -47,6 +48,17 @@ class SpatialGrid {
     }
   }
 
+  /// How many items forEachNear(p, reach_m, f) reports.
+  std::size_t countNear(bt::Vec2 p, double reach_m) const {
+    const int c0 = column(p.x - reach_m), c1 = column(p.x + reach_m);
+    std::size_t count = 0;
+    for (int r = row(p.y - reach_m), r1 = row(p.y + reach_m); r <= r1; ++r) {
+      const std::size_t base = static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_);
+      count += start_[base + static_cast<std::size_t>(c1) + 1] - start_[base + static_cast<std::size_t>(c0)];
+    }
+    return count;
+  }
+
   int columns() const { return columns_; }
   int rows() const { return rows_; }
 
@@ -83,6 +95,8 @@ class NeighbourLists {
  private:
   std::vector<std::uint32_t> start_{0};
   std::vector<std::uint32_t> list_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs_;  // scratch: (i, j), i < j
+  std::vector<std::uint32_t> count_;                             // scratch
 };
 
 }  // namespace swarmbt::sim

@@ -187,6 +187,7 @@ void World::control(std::span<bt::Tree* const> controllers) {
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
     bt::Tree* tree = i < controllers.size() ? controllers[i] : nullptr;
+    if (i + 1 < controllers.size() && controllers[i + 1] != nullptr) controllers[i + 1]->prefetch();  // a hint
     if (tree == nullptr) {
       setVote(i, 0.0, {});
       continue;

@@ -108,7 +108,7 @@ void World::sense() {
         if (robots_[j].state.group == s.group) ++p.porters;
     auto h = heard.begin();  // both lists ascend: walk them together
     for (const std::uint32_t j : near_.of(i)) {
-      const bt::Vec2 d = robots_[j].state.position_m - s.position_m;
+      const bt::Vec2 d = positions_[j] - s.position_m;  // = robots_[j].state.position_m
       const double range = fastLength(d);
       const bt::Vec2 term = range > 0 ? (1.0 / (1.0 + range)) * (1.0 / range) * d : bt::Vec2{};
       ++p.neighbours;
@@ -185,7 +185,7 @@ void World::senseProximity(std::size_t i) {
   if (s.position_m.y + reach > a.ymax_m) candidates_.push_back(wallFixtures_[3]);
   const double robotReach = reach + kRobotRadius_m;  // < r_bcam: every such robot is a neighbour
   for (const std::uint32_t j : near_.of(i)) {
-    const bt::Vec2 d = robots_[j].state.position_m - s.position_m;
+    const bt::Vec2 d = positions_[j] - s.position_m;  // = robots_[j].state.position_m
     if (std::abs(d.x) < robotReach && std::abs(d.y) < robotReach && d.x * d.x + d.y * d.y < robotReach * robotReach)
       candidates_.push_back(robots_[j].fixture);
   }

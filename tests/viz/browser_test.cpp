@@ -161,7 +161,7 @@ TEST(ReplayBrowser, PlayButtonAdvancesTheReplay) {
 }
 
 // Issue 14: the replay page of a simulated 1,024-robot run (the shipped swarm1024 scenario,
-// shortened to 60 s) opens and plays. Its 600 steps x 1,024 robots are more than
+// shortened to 45 s) opens and plays. Its 450 steps x 1,024 robots are more than
 // kReplayMaxRobotSteps, so the page keeps every second step (and the last).
 TEST(ReplayBrowser, AThousandRobotReplayOpensAndPlays) {
   const std::string chromium = findChromium();
@@ -171,8 +171,8 @@ TEST(ReplayBrowser, AThousandRobotReplayOpensAndPlays) {
   testing::TempDir dir("swarm");
   std::string scenario = testing::readText(std::string(SWARMBT_SOURCE_DIR) + "/examples/scenarios/swarm1024.xml");
   scenario = std::regex_replace(scenario, std::regex("<Times explore=\"10\" control=\"120\"/>"),
-                                "<Times explore=\"2\" control=\"58\"/>");
-  ASSERT_NE(scenario.find("control=\"58\""), std::string::npos);
+                                "<Times explore=\"2\" control=\"43\"/>");
+  ASSERT_NE(scenario.find("control=\"43\""), std::string::npos);
   testing::writeText(dir.file("swarm.xml"), scenario);
   const std::string html = dir.file("swarm.html");
   const testing::RunResult sim = testing::runCommand(
@@ -180,12 +180,12 @@ TEST(ReplayBrowser, AThousandRobotReplayOpensAndPlays) {
       " --scenario " + shellQuote(dir.file("swarm.xml")) + " --replay " + shellQuote(html));
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
   const std::string page = testing::readText(html);
-  EXPECT_LT(page.size(), 10'000'000u) << "the page of 301 frames of 1,024 robots";
-  EXPECT_GT(page.size(), 4'000'000u);
-  EXPECT_NE(page.find("301 of the 600 steps shown"), std::string::npos);
+  EXPECT_LT(page.size(), 8'000'000u) << "the page of 226 frames of 1,024 robots";
+  EXPECT_GT(page.size(), 3'000'000u);
+  EXPECT_NE(page.find("226 of the 450 steps shown"), std::string::npos);
 
   // Opened at #t=30 it shows the last frame kept at or before 30 s: step 298 (t = 29.9), frame
-  // 149 (recorded before pressing play). Then at 32x the remaining 30 s take 0.9 s of the 5 s of
+  // 149 (recorded before pressing play). Then at 32x the remaining 15 s take 0.5 s of the 5 s of
   // virtual time: it played to the last frame.
   std::string played = page;
   played.insert(played.rfind("</body>"),
@@ -194,11 +194,11 @@ TEST(ReplayBrowser, AThousandRobotReplayOpensAndPlays) {
                 "document.getElementById('speed').value = '32'; document.getElementById('play').click();</script>");
   testing::writeText(dir.file("play.html"), played);
   const std::string end = dumpDom(chromium, "file://" + dir.file("play.html") + "#t=30", dir);
-  EXPECT_EQ(firstText(end, "div id=\"status\""), "1024 robots, 216 loads, 60.0 s") << end.substr(0, 2000);
+  EXPECT_EQ(firstText(end, "div id=\"status\""), "1024 robots, 216 loads, 45.0 s") << end.substr(0, 2000);
   EXPECT_EQ(attribute(firstTag(end, "body"), "data-ready"), "1");
   EXPECT_EQ(attribute(firstTag(end, "body"), "data-start"), "149 29.9");
-  EXPECT_EQ(attribute(tagWithId(end, "scene"), "data-step"), "300");
-  EXPECT_EQ(attribute(tagWithId(end, "scene"), "data-time"), "60");
+  EXPECT_EQ(attribute(tagWithId(end, "scene"), "data-step"), "225");
+  EXPECT_EQ(attribute(tagWithId(end, "scene"), "data-time"), "45");
   EXPECT_EQ(firstText(end, "button id=\"play\""), "Play");
   EXPECT_NE(attribute(tagWithId(end, "robot-1023"), "transform"), attribute(tagWithId(page, "robot-1023"), "transform"));
 }

@@ -134,7 +134,9 @@ TEST(ReplayPage, ALongRunOfAThousandRobotsKeepsEveryFourthStepAndTheLast) {
   trace.header.robots = 16;
   EXPECT_EQ(replaySteps(trace).size(), 1300u);
   // The page embeds the kept steps and says so.
-  const Trace small = load({.robots = 400, .loads = 2, .duration_s = 130, .t_explore_s = 10});
+  Trace small = load({.robots = 4, .loads = 2, .duration_s = 130, .t_explore_s = 10});
+  small.header.robots = 400;
+  for (TraceStep& step : small.steps) step.robots.resize(400, step.robots[0]);
   const std::string html = replayHtml(small, "big");
   const bt::Json data = embeddedData(html);
   ASSERT_EQ(data["t"].size(), 651u);  // 1300 x 400 > 400,000: every second step and the last
