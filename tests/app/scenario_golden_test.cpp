@@ -53,7 +53,9 @@ class ScenarioGolden : public ::testing::TestWithParam<Case> {};
 TEST_P(ScenarioGolden, SimulateJsonIsByteIdentical) {
   const Case c = GetParam();
   const std::string scenario = *c.scenario ? std::string(" --scenario ") + c.scenario : "";
-  const std::string got = run(std::string("simulate ") + c.tree + scenario + " --runs 6 --seed 3 --threads 2 --json");
+  const bool large = std::string(c.golden).find("x16") != std::string::npos;
+  const std::string got =
+      run(std::string("simulate ") + c.tree + scenario + " --runs " + (large ? "2" : "6") + " --seed 3 --threads 2 --json");
   const std::string want = slurp(fs::path(kSource) / "tests/data/golden/seed3" / c.golden);
   ASSERT_GT(want.size(), 500u);
   EXPECT_EQ(got, want);
@@ -69,7 +71,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"seed_builtin.json", "examples/gp/seed.xml", ""},
                       Case{"seed_mixed.json", "examples/gp/seed.xml", "examples/scenarios/mixed.xml"},
                       Case{"seed_one_load.json", "examples/gp/seed.xml", "examples/scenarios/one_load.xml"},
-                      Case{"seed_thesis.json", "examples/gp/seed.xml", "examples/scenarios/thesis.xml"}),
+                      Case{"seed_thesis.json", "examples/gp/seed.xml", "examples/scenarios/thesis.xml"},
+                      // 256 robots and 48 loads in a 20 m arena (the most the binary before allowed),
+                      // written with <Marker> and <Load> lines only: the index at a size where it matters.
+                      Case{"transport_thesis_x16.json", "examples/controllers/transport.xml",
+                           "tests/data/golden/seed3/thesis_x16.xml"}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string name = info.param.golden;
       return name.substr(0, name.find('.'));
