@@ -4,8 +4,8 @@ namespace swarmbt::sim {
 
 FloodedAgreement::FloodedAgreement(std::size_t robots) : tables_(robots), sent_(robots) {}
 
-void FloodedAgreement::step(long round, std::span<const Porter> porters,
-                            const std::function<bool(std::size_t, std::size_t)>& hears, std::span<Decision> out) {
+void FloodedAgreement::step(long round, std::span<const Porter> porters, const Hearing& hears,
+                            std::span<Decision> out) {
   const std::size_t n = tables_.size();
   // Broadcast: last step's table (or a new one for a new load) plus this round's own vote.
   for (std::size_t i = 0; i < n; ++i) {
@@ -36,8 +36,8 @@ void FloodedAgreement::step(long round, std::span<const Porter> porters,
     Table& t = tables_[i];
     t = sent_[i];
     if (t.load == 0) continue;
-    for (std::size_t j = 0; j < n; ++j) {
-      if (j == i || sent_[j].load != t.load || !hears(i, j)) continue;
+    for (const std::uint32_t j : hears(i)) {
+      if (j == i || sent_[j].load != t.load) continue;
       const std::vector<Vote>& theirs = sent_[j].votes;
       for (std::size_t k = 0; k < t.votes.size(); ++k)
         if (theirs[k].round > t.votes[k].round) t.votes[k] = theirs[k];

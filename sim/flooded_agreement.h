@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <vector>
@@ -40,11 +41,13 @@ class FloodedAgreement {
 
   explicit FloodedAgreement(std::size_t robots);
 
+  /// The robots whose messages robot i receives in this step (any order).
+  using Hearing = std::function<std::span<const std::uint32_t>(std::size_t robot)>;
+
   /// One process stage: robot i broadcasts its table and its vote of `round`; every robot
-  /// merges what it hears from robots j with hears(i, j) that take part in the same load, and
+  /// merges what it hears from the robots of hears(i) that take part in the same load, and
   /// decides on round `round` − L. Robots with load 0 forget their table.
-  void step(long round, std::span<const Porter> porters, const std::function<bool(std::size_t, std::size_t)>& hears,
-            std::span<Decision> out);
+  void step(long round, std::span<const Porter> porters, const Hearing& hears, std::span<Decision> out);
 
   /// The lifting points of `load` that robot i knew to be taken after the last step (those
   /// with a vote of the last L + 1 rounds in its table; none if its table is of another

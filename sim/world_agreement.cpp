@@ -26,8 +26,8 @@ double World::groupShare(std::size_t i) const {
     known = agreement_.pointsKnown(i, l, r.percept.lifting_point);
   } else {  // itself and the robots whose previous message reported l
     known = 1;
-    for (std::size_t j = 0; j < robots_.size(); ++j)
-      if (j != i && heard(i, j) && robots_[j].messageLoad == l) ++known;
+    for (const std::uint32_t j : heardFrom(i))
+      if (robots_[j].messageLoad == l) ++known;
   }
   return static_cast<double>(std::min(known, m)) / m;
 }
@@ -48,7 +48,7 @@ void World::agreeByFlooding(const std::vector<unsigned char>& flooded) {
     }
   }
   std::vector<FloodedAgreement::Decision> decisions(n);
-  agreement_.step(steps_, porters, [this](std::size_t i, std::size_t j) { return near(i, j); }, decisions);
+  agreement_.step(steps_, porters, [this](std::size_t i) { return neighbours(i); }, decisions);
   for (std::size_t i = 0; i < n; ++i) {
     if (!flooded[i]) continue;
     RobotState& s = robots_[i].state;

@@ -22,7 +22,20 @@ using testing::scriptedStep;
 using testing::Vote;
 using Porter = FloodedAgreement::Porter;
 using Decision = FloodedAgreement::Decision;
-using Hears = std::function<bool(std::size_t, std::size_t)>;
+using Pairs = std::function<bool(std::size_t, std::size_t)>;
+
+// The hearing lists of n robots where i hears j iff pairs(i, j).
+struct Hearing {
+  Hearing(std::size_t n, const Pairs& pairs) : lists(n) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j)
+        if (i != j && pairs(i, j)) lists[i].push_back(static_cast<std::uint32_t>(j));
+  }
+  FloodedAgreement::Hearing operator()() const {
+    return [this](std::size_t i) { return std::span<const std::uint32_t>(lists[i]); };
+  }
+  std::vector<std::vector<std::uint32_t>> lists;
+};
 
 TEST(FloodedAgreement, LagAndMessageSizeOfEveryPorterCount) {
   const int lags[] = {0, 1, 2, 3, 4, 5, 6};
@@ -40,7 +53,9 @@ std::vector<Porter> porters(int m, int load = 1) {
 }
 
 // The first round whose step gives a complete decision to robot i (−1: none within `rounds`).
-std::vector<long> firstComplete(int m, const Hears& hears, long rounds) {
+std::vector<long> firstComplete(int m, const Pairs& pairs, long rounds) {
+  const Hearing hearing(static_cast<std::size_t>(m), pairs);
+  const auto hears = hearing();
   FloodedAgreement agreement(static_cast<std::size_t>(m));
   const std::vector<Porter> in = porters(m);
   std::vector<Decision> out(static_cast<std::size_t>(m));
@@ -56,7 +71,7 @@ std::vector<long> firstComplete(int m, const Hears& hears, long rounds) {
 TEST(FloodedAgreement, AChainOfHearingAgreesAfterExactlyMMinusTwoSteps) {
   // Porters 0 - 1 - 2 - ... - (m−1): each hears only its chain neighbours, the worst connected
   // hearing graph (m − 1 hops end to end).
-  const Hears chain = [](std::size_t i, std::size_t j) { return i + 1 == j || j + 1 == i; };
+  const Pairs chain = [](std::size_t i, std::size_t j) { return i + 1 == j || j + 1 == i; };
   for (int m = 5; m <= 8; ++m) {
     const std::vector<long> first = firstComplete(m, chain, 20);
     for (int i = 0; i < m; ++i) EXPECT_EQ(first[static_cast<std::size_t>(i)], m - 2) << "m " << m << " robot " << i;
@@ -64,7 +79,8 @@ TEST(FloodedAgreement, AChainOfHearingAgreesAfterExactlyMMinusTwoSteps) {
 }
 
 TEST(FloodedAgreement, EveryPorterSumsTheSameRoundInPointOrder) {
-  const Hears chain = [](std::size_t i, std::size_t j) { return i + 1 == j || j + 1 == i; };
+  const Hearing hearing(6, [](std::size_t i, std::size_t j) { return i + 1 == j || j + 1 == i; });
+  const auto chain = hearing();
   const int m = 6;
   FloodedAgreement agreement(m);
   std::vector<Decision> out(m);
@@ -87,14 +103,15 @@ TEST(FloodedAgreement, EveryPorterSumsTheSameRoundInPointOrder) {
 TEST(FloodedAgreement, ADisconnectedOrIncompleteGroupNeverDecides) {
   const int m = 5;
   // Two parts, {0, 1} and {2, 3, 4}: nobody ever holds all five points.
-  const Hears split = [](std::size_t i, std::size_t j) { return (i < 2) == (j < 2); };
+  const Pairs split = [](std::size_t i, std::size_t j) { return (i < 2) == (j < 2); };
   for (long first : firstComplete(m, split, 20)) EXPECT_EQ(first, -1);
   // Everyone hears everyone, but point 3 is empty.
   FloodedAgreement agreement(m);
   std::vector<Porter> in = porters(m);
   in[3].point = -1;
   std::vector<Decision> out(m);
-  const Hears all = [](std::size_t, std::size_t) { return true; };
+  const Hearing everyone(m, [](std::size_t, std::size_t) { return true; });
+  const auto all = everyone();
   for (long t = 0; t < 20; ++t) {
     agreement.step(t, in, all, out);
     for (const Decision& d : out) EXPECT_FALSE(d.complete) << t;
@@ -105,7 +122,8 @@ TEST(FloodedAgreement, VotesOfAnotherLoadAreNeitherMergedNorRelayed) {
   // Robot 2 belongs to load 2 and sits between the porters of load 1: it relays nothing.
   FloodedAgreement agreement(3);
   std::vector<Porter> in = {{1, 2, 0, 1.0, {}}, {1, 2, 1, 1.0, {}}, {2, 2, 0, 1.0, {}}};
-  const Hears throughTwo = [](std::size_t i, std::size_t j) { return i == 2 || j == 2; };
+  const Hearing hearing(3, [](std::size_t i, std::size_t j) { return i == 2 || j == 2; });
+  const auto throughTwo = hearing();
   std::vector<Decision> out(3);
   for (long t = 0; t < 10; ++t) {
     agreement.step(t, in, throughTwo, out);
