@@ -198,6 +198,9 @@ std::vector<std::string> MpiJobs::run(const std::vector<char>& payload, std::siz
   std::vector<Clock::time_point> heard(ranks, Clock::now());
   std::size_t left = ranks - 1;
   std::vector<char> message;
+  // Rank 0's threads simulate meanwhile: poll less often the longer nothing comes (20 µs up to
+  // 250 µs: little CPU taken from them, and a waiting worker waits at most that long).
+  auto pause = std::chrono::microseconds(20);
   while (left > 0) {
     int flag = 0;
     MPI_Status status;
@@ -213,9 +216,11 @@ std::vector<std::string> MpiJobs::run(const std::vector<char>& payload, std::siz
                                    std::to_string(static_cast<int>(timeout_s_)) + " s (holding " +
                                    std::to_string(holding[w]) + " simulations)");
         }
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      std::this_thread::sleep_for(pause);
+      pause = std::min(2 * pause, std::chrono::microseconds(250));
       continue;
     }
+    pause = std::chrono::microseconds(20);
     int count = 0;
     MPI_Get_count(&status, MPI_CHAR, &count);
     message.resize(static_cast<std::size_t>(count));
