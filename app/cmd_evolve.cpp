@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "app/command.h"
+#include "app/number_options.h"
 #include "app/common.h"
 #include "bt/file_io.h"
 #include "gp/config.h"
@@ -295,12 +296,12 @@ const bool kRegistered = registerCommand(
                       "Start from this tree and variants of it (a bare tree or a framed controller)")
            ->check(CLI::ExistingFile);
        sub.add_option("--generations", o->generations, "Generations (overrides the configuration)")
-           ->check(CLI::Range(1, 1000000));
-       sub.add_option("--population", o->population, "Population size N")->check(CLI::Range(1, 1000000));
-       sub.add_option("--evals", o->evals, "Simulations per individual and generation")->check(CLI::Range(1, 1000000));
+           ->check(integerIn(1, 1000000));
+       sub.add_option("--population", o->population, "Population size N")->check(integerIn(1, 1000000));
+       sub.add_option("--evals", o->evals, "Simulations per individual and generation")->check(integerIn(1, 1000000));
        sub.add_option("--threads", o->threads, "Threads (0: one per hardware thread; results do not depend on it)")
-           ->check(CLI::Range(0, 4096));
-       sub.add_option("--seed", o->seed, "Master seed of the run");
+           ->check(integerIn(0, 4096));
+       sub.add_option("--seed", o->seed, "Master seed of the run")->check(unsignedInteger());
        sub.add_flag("--resume", o->resume,
                     "Continue the run in --out from its last completed generation (after a stop or a kill); "
                     "--generations may extend it");

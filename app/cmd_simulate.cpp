@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "app/command.h"
+#include "app/number_options.h"
 #include "app/common.h"
 #include "bt/json.h"
 #include "sim/evaluation.h"
@@ -174,11 +175,11 @@ const bool kRegistered = registerCommand(
        sub.add_option("TREE", o->tree, "Controller tree file (every robot runs it)")->required();
        sub.add_option("--scenario", o->scenario, "Scenario file (default: the thesis' evolution scenario)")
            ->check(CLI::ExistingFile);
-       sub.add_option("--seed", o->seed, "Seed of the first run (default: the scenario's seed)");
+       sub.add_option("--seed", o->seed, "Seed of the first run (default: the scenario's seed)")->check(unsignedInteger());
        sub.add_option("--runs", o->runs, "Number of runs, with seeds S, S+1, ... (default 1)")
-           ->check(CLI::Range(1, 1000000));
+           ->check(integerIn(1, 1000000));
        sub.add_option("--threads", o->threads, "Threads (default 0: one per hardware thread)")
-           ->check(CLI::Range(0, 1024));
+           ->check(integerIn(0, 1024));
        sub.add_flag("--json", o->json, "Print one JSON document instead of text");
        sub.add_option("--trace", o->trace, "Write the first run's trace (JSON Lines, docs/trace-format.md)");
        sub.add_option("--replay", o->replay, "Write the first run as a self-contained HTML replay page");

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/command.h"
+#include "app/number_options.h"
 #include "app/common.h"
 #include "bt/file_io.h"
 #include "viz/scene_svg.h"
@@ -24,7 +25,7 @@ struct SnapshotOptions {
 std::function<int()> setupSnapshot(CLI::App& app) {
   auto opt = std::make_shared<SnapshotOptions>();
   app.add_option("TRACE", opt->trace, "trace written by `swarmbt simulate --trace`")->required();
-  app.add_option("-t,--time", opt->time_s, "seconds since the start of the run (default: the last step)");
+  app.add_option("-t,--time", opt->time_s, "seconds since the start of the run (default: the last step)")->check(realNumber());
   app.add_option("-o,--output", opt->output, "the SVG file to write")->required();
   app.add_flag("--png", opt->png, "also write a PNG beside it (needs rsvg-convert, package librsvg2-bin)");
   return [opt] {

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/command.h"
+#include "app/number_options.h"
 #include "app/common.h"
 #include "bt/json.h"
 #include "nodes/robot_blackboard.h"
@@ -105,8 +106,8 @@ const bool kRegistered = registerCommand(
      [](CLI::App& sub) -> std::function<int()> {
        auto o = std::make_shared<TickOptions>();
        sub.add_option("FILE", o->file, "Tree file")->required();
-       sub.add_option("--ticks", o->ticks, "Number of ticks (default 1)")->check(CLI::Range(1, 100000000));
-       sub.add_option("--seed", o->seed, "Seed of the tree's random generator (default 1)");
+       sub.add_option("--ticks", o->ticks, "Number of ticks (default 1)")->check(integerIn(1, 100000000));
+       sub.add_option("--seed", o->seed, "Seed of the tree's random generator (default 1)")->check(unsignedInteger());
        sub.add_option("--set", o->sets,
                       "NAME=VALUE: a read-only entry held at VALUE before every tick, or the start value of "
                       "sscr/vscr; VALUE is a number or [r;theta]. Repeat the flag for several entries.")

@@ -1,11 +1,17 @@
 // swarmbt: behaviour-tree controllers for robot swarms. Each subcommand lives in its own
 // app/cmd_*.cpp; this file only dispatches. Library code never prints or exits: commands turn
 // errors into messages on stderr and an exit status.
+//
+// Exit status, one rule for the whole program (README, docs/reliability.md): 0 when the
+// command did its work (and for --help and --version), 1 for every error: bad input files,
+// bad command-line options or values (CLI11's own codes, 105, 106, ..., become 1), files that
+// cannot be written.
 #include <algorithm>
 #include <iostream>
 #include <map>
 
 #include "app/command.h"
+#include "app/limit_options.h"
 
 namespace swarmbt::app {
 
@@ -26,6 +32,9 @@ int main(int argc, char** argv) {
   CLI::App app{"swarmbt: behaviour-tree controllers for robot swarms (collective transport)", "swarmbt"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "swarmbt 0.1.0");
+  app.fallthrough();  // the limit options may follow the subcommand too
+  swarmbt::bt::Limits limits;
+  addLimitOptions(app, limits);
   auto& all = commands();
   std::sort(all.begin(), all.end(), [](const Command& a, const Command& b) { return a.name < b.name; });
   std::map<CLI::App*, std::function<int()>> runners;
@@ -36,8 +45,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);  // prints help or "error: ..." and gives the exit status
+    return app.exit(e) == 0 ? 0 : 1;  // prints help or "error: ..."; every usage error is status 1
   }
+  swarmbt::bt::setLimits(limits);
   for (auto& [sub, run] : runners)
     if (sub->parsed()) {
       try {

@@ -1,6 +1,7 @@
 #include "bt/file_io.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -34,7 +35,28 @@ std::optional<std::string> readTextFile(const std::string& path, std::string* er
   return text.str();
 }
 
-bool writeFileAtomic(const std::string& path, std::string_view content, std::string* error) {
+namespace {
+
+/// The file a write to `path` must replace: `path` itself, or, through any chain of symbolic
+/// links, the file they lead to (so that the link stays a link). A dangling link's target is
+/// created.
+std::string writeTarget(const std::string& path) {
+  std::string target = path;
+  for (int hops = 0; hops < 40; ++hops) {  // 40: the kernel's own limit on a chain of links
+    struct stat st;
+    if (::lstat(target.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return target;
+    std::error_code ec;
+    const std::filesystem::path link = std::filesystem::read_symlink(target, ec);
+    if (ec) return target;
+    target = link.is_absolute() ? link.string() : (std::filesystem::path(target).parent_path() / link).string();
+  }
+  return target;
+}
+
+}  // namespace
+
+bool writeFileAtomic(const std::string& requested, std::string_view content, std::string* error) {
+  const std::string path = writeTarget(requested);
   // Unique per process and call, so that threads writing the same path never share a temp file.
   static std::atomic<unsigned long> counter{0};
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
@@ -47,6 +69,16 @@ bool writeFileAtomic(const std::string& path, std::string_view content, std::str
   if (fd < 0) {
     if (error) *error = std::strerror(errno);
     return false;
+  }
+  // A replaced file keeps its mode, and its owner and group where the process may set them.
+  if (struct stat old; ::stat(path.c_str(), &old) == 0) {
+    if (::fchown(fd, old.st_uid, old.st_gid) != 0) {
+      // not permitted for another user's file: the write goes on with this process' owner
+    }
+    if (::fchmod(fd, old.st_mode & 07777) != 0) {
+      ::close(fd);
+      return fail("chmod");
+    }
   }
   std::size_t done = 0;
   while (done < content.size()) {

@@ -8,6 +8,8 @@
 #include <set>
 
 #include "bt/file_io.h"
+#include "bt/limits.h"
+#include "bt/number_reader.h"
 #include "gp/frame.h"
 #include "xml/builder.h"
 #include "xml/element_path.h"
@@ -68,27 +70,24 @@ class Attributes {
   void integer(const char* name, int& into, long long min, long long max) {
     const char* text = take(name);
     if (!text) return;
-    long long v = 0;
-    const std::string_view s = trim(text);
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size() || v < min || v > max) {
+    const auto v = bt::readInteger(text, min, max);  // the one number rule (bt/number_reader.h)
+    if (!v) {
       report(std::string(name) + " must be an integer in " + std::to_string(min) + ".." + std::to_string(max) +
-             ", got \"" + text + "\"");
+             ", got \"" + bt::quoted(text) + "\"");
       return;
     }
-    into = static_cast<int>(v);
+    into = static_cast<int>(*v);
   }
   void unsigned64(const char* name, std::uint64_t& into) {
     const char* text = take(name);
     if (!text) return;
-    std::uint64_t v = 0;
-    const std::string_view s = trim(text);
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size() || s.empty()) {
-      report(std::string(name) + " must be an integer in 0.." + std::to_string(UINT64_MAX) + ", got \"" + text + "\"");
+    const auto v = bt::readUnsigned(text);
+    if (!v) {
+      report(std::string(name) + " must be an integer in 0.." + std::to_string(UINT64_MAX) + ", got \"" +
+             bt::quoted(text) + "\"");
       return;
     }
-    into = v;
+    into = *v;
   }
   void real(const char* name, double& into, double min, double max) {
     std::optional<double> v;
@@ -98,15 +97,13 @@ class Attributes {
   void real(const char* name, std::optional<double>& into, double min, double max) {
     const char* text = take(name);
     if (!text) return;
-    double v = 0;
-    const std::string_view s = trim(text);
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || end != s.data() + s.size() || s.empty() || !std::isfinite(v) || v < min || v > max) {
+    const auto v = bt::readReal(text);
+    if (!v || *v < min || *v > max) {
       report(std::string(name) + " must be a number in [" + xml::formatReal(min) + ", " + xml::formatReal(max) +
-             "], got \"" + text + "\"");
+             "], got \"" + bt::quoted(text) + "\"");
       return;
     }
-    into = v;
+    into = *v;
   }
   void boolean(const char* name, bool& into) {
     const char* text = take(name);
@@ -204,6 +201,10 @@ std::optional<GpConfig> readConfigFile(const std::string& path, bt::Diagnostics&
 
 std::optional<GpConfig> readConfigText(std::string_view text, const std::string& file, const std::string& base_dir,
                                        bt::Diagnostics& out) {
+  if (const int line = xml::nulByteLine(text)) {
+    out.push_back({file, line, "", xml::nulByteMessage()});
+    return std::nullopt;
+  }
   tinyxml2::XMLDocument doc(true, tinyxml2::COLLAPSE_WHITESPACE);
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     out.push_back({file, doc.ErrorLineNum(), "", xml::describeXmlError(doc)});
@@ -348,6 +349,20 @@ bool checkConfig(const GpConfig& c, bt::Diagnostics& out, const std::string& fil
     report("init_max (" + std::to_string(c.init_depth_max) + ") must not exceed the maximum depth max (" +
            std::to_string(c.max_depth) + ")");
   if (c.subtree_depth_max < 0) report("subtree_max must be 0 or more");
+  if (c.max_depth >= 0 && c.primitives.max_children >= 1) {
+    // The largest tree the GP may make: full, of fan-out max_children and depth max. Bounded
+    // here so that a configuration cannot ask for gigabytes of genomes.
+    const std::uint64_t most = bt::limits().max_gp_nodes;
+    std::uint64_t total = 0, level = 1;
+    for (int d = 0; d <= c.max_depth && total <= most; ++d) {
+      total += level;
+      level = level > most ? level : level * static_cast<std::uint64_t>(c.primitives.max_children);
+    }
+    if (total > most)
+      report("a tree of depth max " + std::to_string(c.max_depth) + " with max_children " +
+             std::to_string(c.primitives.max_children) + " may have more than " + std::to_string(most) +
+             " nodes (the limit; --max-gp-nodes raises it): lower max or max_children");
+  }
   if (c.max_size < 0) report("max_size must be 0 (no limit) or more");
   if (c.validation_top < 0 || c.validation_seeds < 0) report("validation top and seeds must be 0 or more");
   if ((c.validation_top > 0) != (c.validation_seeds > 0))

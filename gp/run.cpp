@@ -9,6 +9,8 @@
 #include <filesystem>
 
 #include "bt/file_io.h"
+#include "bt/number_reader.h"
+#include "xml/builder.h"
 #include "bt/random.h"
 #include "gp/frame.h"
 #include "gp/generation.h"
@@ -43,18 +45,27 @@ std::string general(double v) {
   return buf;
 }
 
+// Numbers follow the one rule of every input (bt/number_reader.h): a NaN fitness or a
+// generation past any run's end is a malformed state, not carried on.
+constexpr std::int64_t kMostGenerations = 1000000;  // GpConfig's own bound on generations
+
 bool readDouble(const XMLElement& e, const char* name, double& into) {
   const char* t = e.Attribute(name);
-  if (!t) return false;
-  const auto [end, ec] = std::from_chars(t, t + std::strlen(t), into);
-  return ec == std::errc() && *end == '\0';
+  const auto v = t ? bt::readReal(t) : std::nullopt;
+  if (v) into = *v;
+  return v.has_value();
 }
-template <class Int>
-bool readInt(const XMLElement& e, const char* name, Int& into) {
+bool readInt(const XMLElement& e, const char* name, int& into, std::int64_t min, std::int64_t max) {
   const char* t = e.Attribute(name);
-  if (!t) return false;
-  const auto [end, ec] = std::from_chars(t, t + std::strlen(t), into);
-  return ec == std::errc() && *end == '\0';
+  const auto v = t ? bt::readInteger(t, min, max) : std::nullopt;
+  if (v) into = static_cast<int>(*v);
+  return v.has_value();
+}
+bool readInt(const XMLElement& e, const char* name, std::uint64_t& into) {
+  const char* t = e.Attribute(name);
+  const auto v = t ? bt::readUnsigned(t) : std::nullopt;
+  if (v) into = *v;
+  return v.has_value();
 }
 
 std::string individualXml(const Individual& ind, int index, const xml::BehaviourLibrary& library, bool exactNumbers,
@@ -84,24 +95,35 @@ bool readValidation(const XMLElement& e, const std::string& prefix, Validated& v
   std::string_view runs = e.Attribute((prefix + "runs").c_str()) ? e.Attribute((prefix + "runs").c_str()) : "";
   while (!runs.empty()) {
     const std::size_t space = std::min(runs.find(' '), runs.size());
-    double r = 0;
-    const auto [end, ec] = std::from_chars(runs.data(), runs.data() + space, r);
-    if (ec != std::errc() || end != runs.data() + space) return false;
-    v.runs.push_back(r);
+    const auto r = bt::readReal(runs.substr(0, space));
+    if (!r || space == 0) return false;
+    v.runs.push_back(*r);
     runs.remove_prefix(std::min(space + 1, runs.size()));
   }
   return true;
 }
 
-std::optional<Individual> readIndividual(const XMLElement& e, std::string* error) {
+/// Checks a genome read back with the checker of `swarmbt check`; an error names its line.
+bool checkGenome(const XMLElement& top, const xml::BehaviourLibrary& library, const std::string& path,
+                 std::string* error) {
+  bt::Diagnostics problems;
+  if (xml::checkElement(top, library, problems, path)) return true;
+  *error = problems.front().format();
+  if (problems.size() > 1) *error += " (and " + std::to_string(problems.size() - 1) + " more problems)";
+  return false;
+}
+
+std::optional<Individual> readIndividual(const XMLElement& e, const xml::BehaviourLibrary& library,
+                                         const std::string& path, std::string* error) {
   Individual ind;
   if (const char* o = e.Attribute("origin")) ind.origin = o;
   const XMLElement* top = e.FirstChildElement();
   if (!readDouble(e, "fitness", ind.fitness) || !readDouble(e, "normalised", ind.normalised) || !top ||
       top->NextSiblingElement()) {
-    *error = "line " + std::to_string(e.GetLineNum()) + ": a malformed <" + e.Name() + ">";
+    *error = path + ":" + std::to_string(e.GetLineNum()) + ": a malformed <" + e.Name() + ">";
     return std::nullopt;
   }
+  if (!checkGenome(*top, library, path, error)) return std::nullopt;
   ind.genome = Genome(*top);
   ind.size = ind.genome.size();
   ind.depth = ind.genome.depth();
@@ -245,7 +267,7 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
     return std::nullopt;
   };
   if (!root || std::strcmp(root->Name(), "evolution_state") != 0) return bad("not an <evolution_state> file");
-  if (!readInt(*root, "generation", st.generation) || !readInt(*root, "seed", st.seed) ||
+  if (!readInt(*root, "generation", st.generation, -1, kMostGenerations - 1) || !readInt(*root, "seed", st.seed) ||
       !readInt(*root, "evaluations", st.evaluations) || !readDouble(*root, "seconds", st.seconds) ||
       (root->Attribute("validation_evaluations") && !readInt(*root, "validation_evaluations", st.validation_evaluations)))
     return bad("malformed <evolution_state> attributes");
@@ -261,13 +283,21 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
       const XMLElement* top = e->FirstChildElement();
       if (!readValidation(*e, "", v) || !top || top->NextSiblingElement())
         return bad("line " + std::to_string(e->GetLineNum()) + ": a malformed <validated>");
+      if (std::string why2; !checkGenome(*top, library, path, &why2)) {
+        *error = why2;
+        return std::nullopt;
+      }
       st.validated[Genome(*top).text(library)] = v;
     } else if (name == "best" || name == "individual") {
       std::string why2;
-      auto ind = readIndividual(*e, &why2);
-      if (!ind) return bad(why2);
+      auto ind = readIndividual(*e, library, path, &why2);
+      if (!ind) {
+        *error = why2;
+        return std::nullopt;
+      }
       if (name == "best") {
-        if (!readInt(*e, "generation", st.best_generation) || !readInt(*e, "index", st.best_index))
+        if (!readInt(*e, "generation", st.best_generation, 0, kMostGenerations - 1) ||
+            !readInt(*e, "index", st.best_index, 0, kMostGenerations))
           return bad("malformed <best>");
         if (e->Attribute("validation_fitness") && !readValidation(*e, "validation_", st.best_validation))
           return bad("malformed <best> validation figures");

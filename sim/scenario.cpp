@@ -2,12 +2,17 @@
 
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <set>
 
+#include "bt/diagnostic_cap.h"
 #include "bt/file_io.h"
+#include "bt/limits.h"
+#include "bt/number_reader.h"
 #include "sim/constants.h"
 #include "sim/load_geometry.h"
 #include "sim/number_format.h"
@@ -48,14 +53,22 @@ constexpr int kMaxRobots = 256;
 class Checker {
  public:
   Checker(bt::Diagnostics& out, const std::string& file) : out_(out), file_(file) {}
+  ~Checker() { out_.finish(file_); }
   void error(int line, std::string path, std::string message) {
-    out_.push_back({file_, line, std::move(path), std::move(message)});
+    out_.add({file_, line, std::move(path), std::move(message)});
     ok_ = false;
   }
   bool ok() const { return ok_; }
+  /// No room for more diagnostics: a check that could only add more stops (a file of
+  /// thousands of overlapping loads is not millions of lines).
+  bool full() {
+    if (!out_.full()) return false;
+    out_.stopCounting();
+    return true;
+  }
 
  private:
-  bt::Diagnostics& out_;
+  bt::DiagnosticCap out_;
   const std::string& file_;
   bool ok_ = true;
 };
@@ -116,7 +129,7 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
       inside = inside && p.x > a.xmin_m && p.x < a.xmax_m && p.y > a.ymin_m && p.y < a.ymax_m;
     }
     if (!inside) c.error(line, indexed("Load", i), "the load does not fit inside the arena at this pose");
-    for (std::size_t j = 0; j < outlines.size(); ++j)
+    for (std::size_t j = 0; j < outlines.size() && !c.full(); ++j)
       if (!outlines[j].empty() && convexOverlap(outlines[j], outline))
         c.error(line, indexed("Load", i), "the load overlaps load " + std::to_string(j + 1));
     outlines.push_back(std::move(outline));
@@ -129,9 +142,10 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
 class Reader {
  public:
   Reader(bt::Diagnostics& out, const std::string& file) : out_(out), file_(file) {}
+  ~Reader() { out_.finish(file_); }
 
   void error(const tinyxml2::XMLElement* e, const std::string& path, std::string message) {
-    out_.push_back({file_, e ? e->GetLineNum() : 0, path, std::move(message)});
+    out_.add({file_, e ? e->GetLineNum() : 0, path, std::move(message)});
     ok_ = false;
   }
   bool ok() const { return ok_; }
@@ -145,7 +159,7 @@ class Reader {
         known = known || std::string(name) == a->Name();
         list += list.empty() ? name : std::string(", ") + name;
       }
-      if (!known) error(e, path, "unknown attribute " + std::string(a->Name()) + " (expected " + list + ")");
+      if (!known) error(e, path, "unknown attribute " + bt::quoted(a->Name()) + " (expected " + list + ")");
     }
   }
   // A real number attribute; `target` unchanged when absent (or `required` reports it).
@@ -155,13 +169,12 @@ class Reader {
       if (required) error(e, path, "missing attribute " + std::string(name));
       return;
     }
-    char* end = nullptr;
-    const double v = std::strtod(text, &end);
-    if (end == text || *end != '\0' || !std::isfinite(v)) {
-      error(e, path, std::string(name) + " must be a number, got \"" + text + "\"");
+    const auto v = bt::readReal(text);  // the one number rule (bt/number_reader.h)
+    if (!v) {
+      error(e, path, std::string(name) + " must be a number, got \"" + bt::quoted(text) + "\"");
       return;
     }
-    target = v;
+    target = *v;
   }
   template <class Int>
   void integer(const tinyxml2::XMLElement* e, const std::string& path, const char* name, Int& target, bool required = false) {
@@ -170,17 +183,26 @@ class Reader {
       if (required) error(e, path, "missing attribute " + std::string(name));
       return;
     }
-    char* end = nullptr;
-    const long long v = std::strtoll(text, &end, 10);
-    if (end == text || *end != '\0' || v < 0) {
-      error(e, path, std::string(name) + " must be a non-negative integer, got \"" + text + "\"");
+    // Never narrowed: a count of 2^32 + 16 is an error, not 16.
+    std::optional<std::uint64_t> v;
+    if constexpr (std::numeric_limits<Int>::is_signed) {
+      if (const auto x = bt::readInteger(text, 0, static_cast<std::int64_t>(std::numeric_limits<Int>::max())))
+        v = static_cast<std::uint64_t>(*x);
+    } else {
+      v = bt::readUnsigned(text);
+    }
+    if (!v || *v > static_cast<std::uint64_t>(std::numeric_limits<Int>::max())) {
+      const bool integer = bt::isIntegerText(text) && std::string_view(text).find('-') == std::string_view::npos;
+      error(e, path, std::string(name) + (integer ? " must be an integer in 0.." + std::to_string(std::numeric_limits<Int>::max())
+                                                  : std::string(" must be a non-negative integer")) +
+                         ", got \"" + bt::quoted(text) + "\"");
       return;
     }
-    target = static_cast<Int>(v);
+    target = static_cast<Int>(*v);
   }
 
  private:
-  bt::Diagnostics& out_;
+  bt::DiagnosticCap out_;
   const std::string& file_;
   bool ok_ = true;
 };
@@ -193,6 +215,11 @@ bool checkScenario(const Scenario& scenario, bt::Diagnostics& out, const std::st
 
 std::optional<Scenario> readScenarioText(std::string_view text, const std::string& file, bt::Diagnostics& out) {
   tinyxml2::XMLDocument doc;
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {  // tinyxml2 would stop there silently
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
+    out.push_back({file, line, "", "not well-formed XML: a NUL byte (nothing after it could be read)"});
+    return std::nullopt;
+  }
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     out.push_back({file, doc.ErrorLineNum(), "", std::string("not well-formed XML: ") + doc.ErrorStr()});
     return std::nullopt;

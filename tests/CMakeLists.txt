@@ -2,7 +2,8 @@
 # Tests find fixtures through SWARMBT_SOURCE_DIR (tests/data/, examples/) and the built
 # command-line program through SWARMBT_EXE.
 include(GoogleTest)
-set(SWARMBT_TEST_MODULES bt nodes xml groot sim gp viz app api)
+set(SWARMBT_TEST_MODULES bt nodes xml groot sim gp viz app api fuzz CACHE STRING
+    "Test programs to build (a sanitizer build may take only some)")
 foreach(module ${SWARMBT_TEST_MODULES})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(NOT sources)
@@ -11,7 +12,7 @@ foreach(module ${SWARMBT_TEST_MODULES})
   set(target swarmbt_test_${module})
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock Threads::Threads)
-  foreach(lib swarmbt_bt swarmbt_nodes swarmbt_xml swarmbt_sim swarmbt_gp swarmbt_viz)
+  foreach(lib swarmbt_bt swarmbt_nodes swarmbt_xml swarmbt_sim swarmbt_gp swarmbt_viz swarmbt_fuzz_checks)
     if(TARGET ${lib})
       target_link_libraries(${target} PRIVATE ${lib})
     endif()
@@ -25,6 +26,8 @@ endforeach()
 
 # tests/api checks that the installed headers (swarmbt_public() in cmake/install.cmake) include
 # no internal header.
-get_property(public_headers GLOBAL PROPERTY SWARMBT_PUBLIC_HEADERS)
-string(JOIN "," public_headers_text ${public_headers})
-target_compile_definitions(swarmbt_test_api PRIVATE SWARMBT_PUBLIC_HEADERS="${public_headers_text}")
+if(TARGET swarmbt_test_api)
+  get_property(public_headers GLOBAL PROPERTY SWARMBT_PUBLIC_HEADERS)
+  string(JOIN "," public_headers_text ${public_headers})
+  target_compile_definitions(swarmbt_test_api PRIVATE SWARMBT_PUBLIC_HEADERS="${public_headers_text}")
+endif()

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "bt/file_io.h"
+#include "bt/number_reader.h"
 #include "viz/svg_text.h"
 
 namespace swarmbt::viz {
@@ -35,11 +36,11 @@ std::vector<std::string_view> splitFields(std::string_view line) {
   }
 }
 
+/// The one number rule of every input (bt/number_reader.h).
 bool parseDouble(std::string_view s, double& out) {
-  if (s.empty()) return false;
-  if (s.front() == '+') s.remove_prefix(1);
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  return ec == std::errc() && end == s.data() + s.size() && std::isfinite(out);
+  const auto v = bt::readReal(s);
+  if (v) out = *v;
+  return v.has_value();
 }
 
 /// A round tick spacing for about `target` intervals over `span`: 1, 2 or 5 times 10^k, the

@@ -2,10 +2,13 @@
 
 #include <cstring>
 
+#include "bt/diagnostic_cap.h"
 #include "bt/file_io.h"
+#include "bt/limits.h"
 #include "nodes/shipped_behaviours.h"
 #include "xml/builder.h"
 #include "xml/element_path.h"
+#include "xml/inlined_size.h"
 #include "xml/xml_errors.h"
 
 namespace swarmbt::xml {
@@ -38,9 +41,8 @@ BehaviourLibrary BehaviourLibrary::shipped() {
 }
 
 const Behaviour* BehaviourLibrary::find(std::string_view name) const {
-  for (const Behaviour& b : behaviours_)
-    if (b.name == name) return &b;
-  return nullptr;
+  const auto it = index_.find(std::string(name));
+  return it == index_.end() ? nullptr : it->second;
 }
 
 bool BehaviourLibrary::loadFile(const std::string& path, bt::Diagnostics& out) {
@@ -54,14 +56,24 @@ bool BehaviourLibrary::loadFile(const std::string& path, bt::Diagnostics& out) {
 }
 
 bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::Diagnostics& out) {
+  if (const int line = nulByteLine(text)) {
+    out.push_back({file, line, "", nulByteMessage()});
+    return false;
+  }
   auto doc = std::make_unique<tinyxml2::XMLDocument>(true, tinyxml2::COLLAPSE_WHITESPACE);
   if (doc->Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     out.push_back({file, doc->ErrorLineNum(), "", describeXmlError(*doc)});
     return false;
   }
   const std::size_t before = out.size();
+  bt::DiagnosticCap cap(out);
   auto report = [&](const tinyxml2::XMLElement& e, std::string message) {
-    out.push_back({file, e.GetLineNum(), elementPath(e), std::move(message)});
+    if (cap.full()) return cap.drop();
+    cap.add({file, e.GetLineNum(), elementPath(e), std::move(message)});
+  };
+  auto failed = [&] {
+    cap.finish(file);
+    return false;
   };
   const tinyxml2::XMLElement* root = doc->RootElement();
   if (!root) {  // only comments or a declaration
@@ -74,10 +86,17 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
     return false;
   }
   std::vector<Behaviour> added;
+  std::unordered_map<std::string, std::size_t> addedIndex;
+  std::size_t trees = 0;
   for (const tinyxml2::XMLElement* t = root->FirstChildElement(); t; t = t->NextSiblingElement()) {
     if (std::strcmp(t->Name(), "BehaviorTree") != 0) {
-      report(*t, std::string("unexpected element <") + t->Name() + "> in a behaviour library");
+      report(*t, "unexpected element <" + bt::quoted(t->Name()) + "> in a behaviour library");
       continue;
+    }
+    if (++trees > bt::limits().max_trees) {
+      report(*t, "more than " + std::to_string(bt::limits().max_trees) +
+                     " behaviours in one file (--max-trees raises the limit)");
+      return failed();
     }
     Behaviour b;
     b.file = file;
@@ -93,8 +112,7 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
       continue;
     }
     const Behaviour* earlier = find(b.name);
-    for (const Behaviour& other : added)
-      if (other.name == b.name) earlier = &other;
+    if (const auto it = addedIndex.find(b.name); it != addedIndex.end()) earlier = &added[it->second];
     if (earlier) {
       report(*t, "behaviour " + b.name + " is already defined at " + earlier->file + ":" + std::to_string(earlier->line));
       continue;
@@ -105,12 +123,12 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
     } else if (std::strcmp(kind, "Condition") == 0) {
       b.kind = nodes::NodeKind::Condition;
     } else {
-      report(*t, std::string("kind must be Action or Condition, got \"") + kind + "\"");
+      report(*t, "kind must be Action or Condition, got \"" + bt::quoted(kind) + "\"");
     }
     if (const char* gp = t->Attribute("gp")) {
       if (std::strcmp(gp, "never") == 0) b.gp = GpUse::Never;
       else if (std::strcmp(gp, "optional") == 0) b.gp = GpUse::Optional;
-      else report(*t, std::string("gp must be \"never\" or \"optional\", got \"") + gp + "\"");
+      else report(*t, "gp must be \"never\" or \"optional\", got \"" + bt::quoted(gp) + "\"");
     }
     if (const char* d = t->Attribute("description")) b.description = d;
     for (std::size_t i = 0;; ++i) {
@@ -121,7 +139,8 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
       const std::string code = s.substr(0, colon);
       const auto type = nodes::argTypeFromCode(code);
       if (!type || nodes::info(*type).entry) {
-        report(*t, "arg" + std::to_string(i) + " must start with a literal type (i8, angle8, fx53, f32, f5, n100), got \"" + code + "\"");
+        report(*t, "arg" + std::to_string(i) + " must start with a literal type (i8, angle8, fx53, f32, f5, n100), got \"" +
+                       bt::quoted(code) + "\"");
         break;
       }
       b.params.push_back(*type);
@@ -133,15 +152,19 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
     // any other attribute, "arg01" or "arg99999999999999999999" too, is unknown.
     std::size_t declared = 0;
     while (t->Attribute(("arg" + std::to_string(declared)).c_str())) ++declared;
-    auto isDeclaredArg = [&](const std::string& n) {
-      for (std::size_t k = 0; k < declared; ++k)
-        if (n == "arg" + std::to_string(k)) return true;
-      return false;
+    auto isDeclaredArg = [&](const std::string& n) {  // "argK", K < declared, no leading zero
+      if (n.size() < 4 || n.compare(0, 3, "arg") != 0 || (n[3] == '0' && n.size() > 4) || n.size() > 12) return false;
+      std::size_t k = 0;
+      for (std::size_t i = 3; i < n.size(); ++i) {
+        if (n[i] < '0' || n[i] > '9') return false;
+        k = 10 * k + static_cast<std::size_t>(n[i] - '0');
+      }
+      return k < declared;
     };
     for (const tinyxml2::XMLAttribute* a = t->FirstAttribute(); a; a = a->Next()) {
       const std::string n = a->Name();
       const bool known = n == "ID" || n == "kind" || n == "gp" || n == "description" || isDeclaredArg(n);
-      if (!known) report(*t, "unknown attribute " + n + " on a behaviour");
+      if (!known) report(*t, "unknown attribute " + bt::quoted(n) + " on a behaviour");
     }
     int children = 0;
     for (const tinyxml2::XMLElement* c = t->FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
@@ -150,17 +173,32 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
       continue;
     }
     b.body = t->FirstChildElement();
+    addedIndex.emplace(b.name, added.size());
     added.push_back(std::move(b));
   }
-  if (out.size() != before) return false;
+  if (out.size() != before) return failed();
   // Bodies may use behaviours of this file, so they are checked with all of them known.
   const std::size_t old = behaviours_.size();
-  for (Behaviour& b : added) behaviours_.push_back(std::move(b));
-  for (std::size_t i = old; i < behaviours_.size(); ++i) checkBehaviourBody(behaviours_[i], *this, out);
-  if (out.size() != before) {
-    behaviours_.resize(old);
-    return false;
+  for (Behaviour& b : added) {
+    behaviours_.push_back(std::move(b));
+    index_.emplace(behaviours_.back().name, &behaviours_.back());
   }
+  auto rollBack = [&] {
+    for (std::size_t i = old; i < behaviours_.size(); ++i) index_.erase(behaviours_[i].name);
+    behaviours_.resize(old);
+    return failed();
+  };
+  // A body is checked only if its size once inlined is within the limits: a file in which each
+  // behaviour uses the next twice is one diagnostic, not 2^depth steps.
+  InlinedSizes sizes(*this);
+  for (std::size_t i = old; i < behaviours_.size(); ++i) {
+    const Behaviour& b = behaviours_[i];
+    if (const auto problem = inlinedSizeProblem(sizes.ofBehaviour(b), "behaviour " + b.name))
+      report(*b.body->Parent()->ToElement(), *problem);
+  }
+  if (out.size() != before) return rollBack();
+  for (std::size_t i = old; i < behaviours_.size(); ++i) checkBehaviourBody(behaviours_[i], *this, cap);
+  if (out.size() != before || cap.problems() != 0) return rollBack();
   documents_.push_back(std::move(doc));
   return true;
 }

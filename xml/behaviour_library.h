@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include <tinyxml2.h>
@@ -61,6 +62,7 @@ class BehaviourLibrary {
  private:
   std::vector<std::unique_ptr<tinyxml2::XMLDocument>> documents_;
   std::deque<Behaviour> behaviours_;  // a deque: pointers from find() stay valid as files are added
+  std::unordered_map<std::string, const Behaviour*> index_;  // by name
 };
 
 }  // namespace swarmbt::xml

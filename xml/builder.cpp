@@ -4,8 +4,10 @@
 #include <cstring>
 #include <string_view>
 
+#include "bt/limits.h"
 #include "nodes/robot_blackboard.h"
 #include "xml/element_path.h"
+#include "xml/tree_index.h"
 #include "xml/values.h"
 
 namespace swarmbt::xml {
@@ -54,16 +56,6 @@ const char* sampleText(ArgType type) {
   }
 }
 
-const XMLElement* findTree(const XMLElement& anywhere, std::string_view id) {
-  const XMLElement* root = anywhere.GetDocument()->RootElement();
-  if (!root) return nullptr;
-  if (std::strcmp(root->Name(), "BehaviorTree") == 0)
-    return (root->Attribute("ID") && id == root->Attribute("ID")) ? root : nullptr;
-  for (const XMLElement* t = root->FirstChildElement("BehaviorTree"); t; t = t->NextSiblingElement("BehaviorTree"))
-    if (const char* tid = t->Attribute("ID"); tid && id == tid) return t;
-  return nullptr;
-}
-
 /// One behaviour being expanded: its definition and the argument texts of the call.
 struct Call {
   const Behaviour* behaviour;
@@ -74,9 +66,9 @@ struct Call {
 class Builder {
  public:
   Builder(const BehaviourLibrary& library, bt::Tree* tree, bt::Blackboard& blackboard, std::string file,
-          bt::Diagnostics& out, bool followSubtrees)
+          bt::DiagnosticCap& out, bool followSubtrees, TreeIndex* trees = nullptr)
       : library_(library), tree_(tree), blackboard_(blackboard), file_(std::move(file)), out_(out),
-        followSubtrees_(followSubtrees) {}
+        followSubtrees_(followSubtrees), trees_(trees ? *trees : ownTrees_) {}
 
   /// Checks a behaviour body on its own, with sample values for its parameters.
   void checkBody(const Behaviour& b) {
@@ -91,14 +83,46 @@ class Builder {
   bool ok() const { return errors_ == 0; }
 
  private:
+  /// Whether a node may be visited: a work limit (bt/limits.h) on the nodes once inlined and
+  /// their depth. Over a limit, one diagnostic and nothing more is visited.
+  bool withinLimits(const XMLElement& e) {
+    if (stopped_) return false;
+    const bt::Limits& limits = bt::limits();
+    std::string problem;
+    if (++nodes_ > limits.max_nodes)
+      problem = "more than " + std::to_string(limits.max_nodes) +
+                " nodes once SubTrees and behaviours are inlined (--max-nodes raises the limit)";
+    else if (depth_ > limits.max_depth)
+      problem = "nodes nested more than " + std::to_string(limits.max_depth) +
+                " deep once SubTrees and behaviours are inlined (--max-depth raises the limit)";
+    if (problem.empty()) return true;
+    error(e, problem);
+    stopped_ = true;
+    return false;
+  }
+  /// The same for SubTrees and behaviours inside each other.
+  bool nestingWithinLimits(const XMLElement& e) {
+    if (stopped_) return false;
+    const int most = bt::limits().max_nesting;
+    if (static_cast<int>(calls_.size() + subtrees_.size()) < most) return true;
+    error(e, "SubTrees and behaviours nested more than " + std::to_string(most) +
+                 " deep (--max-nesting raises the limit)");
+    stopped_ = true;
+    return false;
+  }
+
   void error(const XMLElement& e, const std::string& message) {
     ++errors_;
+    if (out_.full()) {  // counted, not built: a path costs a walk over the siblings
+      out_.drop();
+      return;
+    }
     // Inside a behaviour called from the user's file, point at the call.
     const XMLElement& at = caller_ ? *caller_ : e;
     std::string prefix;
     if (caller_)
       for (const Call& c : calls_) prefix += "in behaviour " + c.behaviour->name + ": ";
-    out_.push_back({caller_ ? file_ : fileOf(e), at.GetLineNum(), elementPath(at), prefix + message});
+    out_.add({caller_ ? file_ : fileOf(e), at.GetLineNum(), elementPath(at), prefix + message});
   }
   std::string fileOf(const XMLElement& e) const {
     for (const Call& c : calls_)
@@ -112,7 +136,7 @@ class Builder {
     if (text.size() > 1 && text[0] == '$') {
       const int k = placeholderIndex(text.c_str());
       if (calls_.empty() || k < 0 || static_cast<std::size_t>(k) >= calls_.back().args.size()) {
-        error(e, std::string(attribute) + ": placeholder \"" + text + "\" names no parameter of the behaviour");
+        error(e, std::string(attribute) + ": placeholder \"" + bt::quoted(text) + "\" names no parameter of the behaviour");
         return std::nullopt;
       }
       text = calls_.back().args[static_cast<std::size_t>(k)];
@@ -129,7 +153,7 @@ class Builder {
       if (std::strcmp(name, "name") == 0) continue;
       const int k = argIndex(name);
       if (k < 0) {
-        error(e, std::string("unknown attribute ") + name + " (" + std::string(what) + " takes " + argList(count) + ")");
+        error(e, "unknown attribute " + bt::quoted(name) + " (" + std::string(what) + " takes " + argList(count) + ")");
         good = false;
       } else if (static_cast<std::size_t>(k) >= count) {
         error(e, std::string("unexpected attribute ") + name + ": " + std::string(what) + " takes " + argList(count));
@@ -161,9 +185,14 @@ class Builder {
   bt::Tree* tree_;
   bt::Blackboard& blackboard_;
   std::string file_;
-  bt::Diagnostics& out_;
+  bt::DiagnosticCap& out_;
   bool followSubtrees_;
   int errors_ = 0;
+  bool stopped_ = false;
+  std::uint64_t nodes_ = 0;
+  int depth_ = 0;
+  TreeIndex ownTrees_;
+  TreeIndex& trees_;  // shared by the checks of all trees of a file: one index, not one per tree
   std::vector<Call> calls_;
   std::vector<std::string> subtrees_;
   const XMLElement* caller_ = nullptr;
@@ -176,7 +205,7 @@ std::optional<nodes::Arg> Builder::resolve(const XMLElement& e, std::size_t inde
   const nodes::ArgTypeInfo& t = nodes::info(type);
   std::string why;
   const auto parsed = parseArgText(*text, &why);
-  const std::string got = ", got \"" + *text + "\"";
+  const std::string got = ", got \"" + bt::quoted(*text) + "\"";
   if (t.entry) {
     const char* kind = t.vector ? "vector" : "scalar";
     const auto* ref = parsed ? std::get_if<EntryRef>(&*parsed) : nullptr;
@@ -245,6 +274,7 @@ bool Builder::checkChildren(const XMLElement& e, int min, int max, std::string_v
 }
 
 bt::Node* Builder::visitPrimitive(const XMLElement& e, const nodes::NodeSpec& spec) {
+  if (!withinLimits(e)) return nullptr;
   const std::string what(spec.name);
   bool good = checkChildren(e, spec.min_children, spec.max_children, what);
   good = checkAttributes(e, spec.args.size(), what) && good;
@@ -259,7 +289,10 @@ bt::Node* Builder::visitPrimitive(const XMLElement& e, const nodes::NodeSpec& sp
       args.push_back(*arg);
     }
   std::vector<bt::Node*> children;
-  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) children.push_back(visit(*c));
+  ++depth_;
+  for (const XMLElement* c = e.FirstChildElement(); c && !stopped_; c = c->NextSiblingElement())
+    children.push_back(visit(*c));
+  --depth_;
   if (!good || !tree_ || !ok()) return nullptr;
   bt::Node& node = tree_->adopt(spec.make(nodes::BuildContext{args, tree_->rng()}));
   for (bt::Node* c : children) node.addChild(c);
@@ -267,6 +300,7 @@ bt::Node* Builder::visitPrimitive(const XMLElement& e, const nodes::NodeSpec& sp
 }
 
 bt::Node* Builder::visitBehaviour(const XMLElement& e, const Behaviour& b) {
+  if (!nestingWithinLimits(e)) return nullptr;
   for (const Call& c : calls_)
     if (c.behaviour == &b) {
       std::string chain;
@@ -316,12 +350,13 @@ bt::Node* Builder::visitSubTree(const XMLElement& e) {
     error(e, "SubTree takes no children");
     return nullptr;
   }
-  const XMLElement* target = findTree(e, id);
+  const XMLElement* target = trees_.find(e, id);
   if (!target) {
     error(e, std::string("SubTree names no tree: \"") + id + "\"");
     return nullptr;
   }
   if (!followSubtrees_) return nullptr;
+  if (!nestingWithinLimits(e)) return nullptr;
   if (std::find(subtrees_.begin(), subtrees_.end(), id) != subtrees_.end()) {
     std::string chain;
     for (const auto& s : subtrees_) chain += s + " -> ";
@@ -345,18 +380,24 @@ bt::Node* Builder::visit(const XMLElement& e) {
     error(e, "Parallel nodes are not supported (SPEC §2)");
     return nullptr;
   }
-  std::string message = "unknown node <" + std::string(name) + ">";
+  if (!withinLimits(e)) return nullptr;
+  std::string message;
+  if (!out_.full()) message = "unknown node <" + bt::quoted(name) + ">";  // else only counted
   std::string best;
   std::size_t bestDistance = 3;
   auto consider = [&](std::string_view candidate) {
     const std::size_t d = editDistance(name, candidate);
     if (d < bestDistance) bestDistance = d, best = candidate;
   };
-  for (const auto& n : nodes::manifest()) consider(n.name);
-  for (const auto& b : library_.all()) consider(b.name);
+  if (!message.empty()) {
+    for (const auto& n : nodes::manifest()) consider(n.name);
+    for (const auto& b : library_.all()) consider(b.name);
+  }
   if (!best.empty()) message += " (did you mean " + best + "?)";
   error(e, message);
-  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) visit(*c);
+  ++depth_;
+  for (const XMLElement* c = e.FirstChildElement(); c && !stopped_; c = c->NextSiblingElement()) visit(*c);
+  --depth_;
   return nullptr;
 }
 
@@ -370,8 +411,10 @@ bt::Blackboard& checkingBlackboard() {
 std::unique_ptr<bt::Tree> buildTree(const XMLElement& body, const BehaviourLibrary& library, std::uint64_t seed,
                                     bt::Diagnostics& out, const std::string& file) {
   auto tree = std::make_unique<bt::Tree>(nodes::robotBlackboardSchema(), seed);
-  Builder builder(library, tree.get(), tree->blackboard(), file, out, true);
+  bt::DiagnosticCap cap(out);
+  Builder builder(library, tree.get(), tree->blackboard(), file, cap, true);
   bt::Node* root = builder.visit(body);
+  cap.finish(file);
   if (!builder.ok() || !root) return nullptr;
   tree->setRoot(*root);
   return tree;
@@ -389,39 +432,50 @@ std::unique_ptr<bt::Tree> buildTree(const TreeDocument& document, const Behaviou
 
 bool checkElement(const XMLElement& body, const BehaviourLibrary& library, bt::Diagnostics& out,
                   const std::string& file) {
-  Builder builder(library, nullptr, checkingBlackboard(), file, out, false);
+  bt::DiagnosticCap cap(out);
+  const bool ok = checkElement(body, library, cap, file);
+  cap.finish(file);
+  return ok;
+}
+
+bool checkElement(const XMLElement& body, const BehaviourLibrary& library, bt::DiagnosticCap& out,
+                  const std::string& file, TreeIndex* trees) {
+  Builder builder(library, nullptr, checkingBlackboard(), file, out, false, trees);
   builder.visit(body);
   return builder.ok();
 }
 
-bool checkBehaviourBody(const Behaviour& behaviour, const BehaviourLibrary& library, bt::Diagnostics& out) {
+bool checkBehaviourBody(const Behaviour& behaviour, const BehaviourLibrary& library, bt::DiagnosticCap& out) {
   Builder builder(library, nullptr, checkingBlackboard(), behaviour.file, out, false);
   builder.checkBody(behaviour);
   return builder.ok();
 }
 
 namespace {
-void stats(const XMLElement& e, int depth, TreeStats& s, std::vector<std::string>& subtrees) {
+// Recursion depth: the tree's inlined depth plus its nesting, both within bt::limits() for any
+// tree readTreeText accepted (and any GP genome).
+void stats(const XMLElement& e, int depth, TreeStats& s, std::vector<std::string>& subtrees, TreeIndex& trees) {
   if (std::strcmp(e.Name(), "SubTree") == 0) {
     const char* id = e.Attribute("ID");
-    const XMLElement* t = id ? findTree(e, id) : nullptr;
+    const XMLElement* t = id ? trees.find(e, id) : nullptr;
     if (t && t->FirstChildElement() && std::find(subtrees.begin(), subtrees.end(), id) == subtrees.end()) {
       subtrees.emplace_back(id);
-      stats(*t->FirstChildElement(), depth, s, subtrees);
+      stats(*t->FirstChildElement(), depth, s, subtrees, trees);
       subtrees.pop_back();
       return;
     }
   }
   ++s.nodes;
   s.depth = std::max(s.depth, depth);
-  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) stats(*c, depth + 1, s, subtrees);
+  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) stats(*c, depth + 1, s, subtrees, trees);
 }
 }  // namespace
 
 TreeStats treeStats(const XMLElement& body) {
   TreeStats s;
   std::vector<std::string> subtrees;
-  stats(body, 0, s, subtrees);
+  TreeIndex trees;
+  stats(body, 0, s, subtrees, trees);
   return s;
 }
 

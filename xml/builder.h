@@ -7,6 +7,7 @@
 #include <tinyxml2.h>
 
 #include "bt/diagnostic.h"
+#include "bt/diagnostic_cap.h"
 #include "bt/tree.h"
 #include "xml/behaviour_library.h"
 #include "xml/tree_document.h"
@@ -31,9 +32,15 @@ std::unique_ptr<bt::Tree> buildTree(const tinyxml2::XMLElement& body, const Beha
 bool checkElement(const tinyxml2::XMLElement& body, const BehaviourLibrary& library, bt::Diagnostics& out,
                   const std::string& file = {});
 
+class TreeIndex;
+/// The same, adding to the diagnostics of a whole file (at most bt::limits().max_diagnostics),
+/// with the file's trees looked up in `trees` when given (one index for all its trees).
+bool checkElement(const tinyxml2::XMLElement& body, const BehaviourLibrary& library, bt::DiagnosticCap& out,
+                  const std::string& file = {}, TreeIndex* trees = nullptr);
+
 /// Checks a behaviour's body on its own, its parameters given sample values (used when a
 /// library file is loaded).
-bool checkBehaviourBody(const Behaviour& behaviour, const BehaviourLibrary& library, bt::Diagnostics& out);
+bool checkBehaviourBody(const Behaviour& behaviour, const BehaviourLibrary& library, bt::DiagnosticCap& out);
 
 /// Size of a tree as the GP counts it (SPEC §12): every element is one node, a behaviour is
 /// one node, a SubTree counts as the tree it names. depth: edges from the top node to the

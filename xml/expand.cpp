@@ -5,26 +5,21 @@
 #include <vector>
 
 #include "nodes/manifest.h"
+#include "xml/tree_index.h"
 
 namespace swarmbt::xml {
 namespace {
 
 using tinyxml2::XMLElement;
 
-const XMLElement* findTree(const XMLElement& anywhere, const char* id) {
-  const XMLElement* root = anywhere.GetDocument()->RootElement();
-  for (const XMLElement* t = root ? root->FirstChildElement("BehaviorTree") : nullptr; t;
-       t = t->NextSiblingElement("BehaviorTree"))
-    if (const char* tid = t->Attribute("ID"); tid && std::strcmp(tid, id) == 0) return t;
-  return nullptr;
-}
-
+// Recursion depth: the inlined depth plus the nesting, within bt::limits() for every tree
+// readTreeText accepts.
 void expand(const XMLElement& e, const BehaviourLibrary& library, const std::vector<std::string>* args,
-            tinyxml2::XMLNode& parent) {
+            tinyxml2::XMLNode& parent, TreeIndex& trees) {
   auto value = [&](const char* text) { return substitutePlaceholder(text, args); };
   if (std::strcmp(e.Name(), "SubTree") == 0) {
-    if (const XMLElement* t = e.Attribute("ID") ? findTree(e, e.Attribute("ID")) : nullptr)
-      if (const XMLElement* body = t->FirstChildElement()) expand(*body, library, args, parent);
+    if (const XMLElement* t = e.Attribute("ID") ? trees.find(e, e.Attribute("ID")) : nullptr)
+      if (const XMLElement* body = t->FirstChildElement()) expand(*body, library, args, parent, trees);
     return;
   }
   if (!nodes::findNode(e.Name())) {
@@ -34,7 +29,7 @@ void expand(const XMLElement& e, const BehaviourLibrary& library, const std::vec
         const char* v = e.Attribute(("arg" + std::to_string(i)).c_str());
         callArgs.push_back(v ? value(v) : "");
       }
-      expand(*b->body, library, &callArgs, parent);
+      expand(*b->body, library, &callArgs, parent, trees);
       return;
     }
   }
@@ -42,13 +37,14 @@ void expand(const XMLElement& e, const BehaviourLibrary& library, const std::vec
   for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next())
     copy->SetAttribute(a->Name(), value(a->Value()).c_str());
   parent.InsertEndChild(copy);
-  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) expand(*c, library, args, *copy);
+  for (const XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement()) expand(*c, library, args, *copy, trees);
 }
 
 }  // namespace
 
 void appendExpanded(const XMLElement& element, const BehaviourLibrary& library, tinyxml2::XMLNode& parent) {
-  expand(element, library, nullptr, parent);
+  TreeIndex trees;
+  expand(element, library, nullptr, parent, trees);
 }
 
 TreeDocument expandDocument(const TreeDocument& document, const BehaviourLibrary& library) {

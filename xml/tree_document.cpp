@@ -3,13 +3,17 @@
 #include <algorithm>
 #include <cstring>
 #include <functional>
-#include <map>
 #include <set>
+#include <unordered_map>
 
+#include "bt/diagnostic_cap.h"
 #include "bt/file_io.h"
+#include "bt/limits.h"
 #include "nodes/manifest.h"
 #include "xml/builder.h"
 #include "xml/element_path.h"
+#include "xml/inlined_size.h"
+#include "xml/tree_index.h"
 #include "xml/xml_errors.h"
 
 namespace swarmbt::xml {
@@ -22,10 +26,12 @@ bool is(const XMLElement& e, const char* name) { return std::strcmp(e.Name(), na
 /// Rewrites one element, in place, from any accepted input form to compact syntax.
 class Normaliser {
  public:
-  Normaliser(const std::string& file, const BehaviourLibrary& library, bt::Diagnostics& out)
+  Normaliser(const std::string& file, const BehaviourLibrary& library, bt::DiagnosticCap& out)
       : file_(file), library_(library), out_(out) {}
 
+  /// Recursion depth: the element depth, at most TINYXML2_MAX_ELEMENT_DEPTH in a parsed file.
   void element(XMLElement& e) {
+    textInside(e);
     const std::string tag = e.Name();
     if (tag == "Action" || tag == "Condition" || tag == "Control" || tag == "Decorator") explicitForm(e, tag);
     if (is(e, "SubTreePlus")) e.SetName("SubTree");
@@ -56,7 +62,7 @@ class Normaliser {
   void explicitForm(XMLElement& e, const std::string& tag) {
     const char* id = e.Attribute("ID");
     if (!id || !*id) {
-      out_.push_back({file_, e.GetLineNum(), elementPath(e), "<" + tag + "> needs an ID naming the node"});
+      report(e, "<" + tag + "> needs an ID naming the node");
       return;
     }
     const std::string name = id;
@@ -69,17 +75,35 @@ class Normaliser {
     }
     const bool leafTag = tag == "Action" || tag == "Condition";
     if (!expected.empty() && (leafTag ? expected != "Action or Condition" : expected != tag)) {
-      out_.push_back({file_, e.GetLineNum(), elementPath(e),
-                      "<" + tag + " ID=\"" + name + "\">: " + name + " is a" +
-                          (expected[0] == 'A' ? "n " : " ") + expected + " node"});
+      report(e, "<" + tag + " ID=\"" + name + "\">: " + name + " is a" + (expected[0] == 'A' ? "n " : " ") + expected +
+                    " node");
     }
     e.SetName(name.c_str());
     e.DeleteAttribute("ID");
   }
 
+
+ public:
+  /// Text or CDATA in a node would be dropped without a word: it is an error.
+  void textInside(const XMLElement& e) {
+    if (out_.full()) return;
+    for (const tinyxml2::XMLNode* n = e.FirstChild(); n; n = n->NextSibling())
+      if (const tinyxml2::XMLText* t = n->ToText()) {
+        report(e, std::string(t->CData() ? "CDATA" : "text") + " \"" + bt::quoted(t->Value()) + "\" inside <" +
+                      e.Name() + ">: a node has attributes and child elements only");
+        return;
+      }
+  }
+
+ private:
+  void report(const XMLElement& e, std::string message) {
+    if (out_.full()) return out_.drop();
+    out_.add({file_, e.GetLineNum(), elementPath(e), std::move(message)});
+  }
+
   const std::string& file_;
   const BehaviourLibrary& library_;
-  bt::Diagnostics& out_;
+  bt::DiagnosticCap& out_;
 };
 
 /// Tree IDs reached from a tree through SubTree elements.
@@ -158,6 +182,10 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
                                          const std::function<void(TreeDocument&)>& beforeChecking) {
   TreeDocument doc;
   doc.file_ = file;
+  if (const int line = nulByteLine(text)) {
+    out.push_back({file, line, "", nulByteMessage()});
+    return std::nullopt;
+  }
   tinyxml2::XMLDocument& dom = *doc.dom_;
   if (dom.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     out.push_back({file, dom.ErrorID() == tinyxml2::XML_ERROR_EMPTY_DOCUMENT ? 0 : dom.ErrorLineNum(), "",
@@ -165,8 +193,14 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
     return std::nullopt;
   }
   const std::size_t before = out.size();
+  bt::DiagnosticCap cap(out);
   auto report = [&](const XMLElement& e, std::string message) {
-    out.push_back({file, e.GetLineNum(), elementPath(e), std::move(message)});
+    if (cap.full()) return cap.drop();
+    cap.add({file, e.GetLineNum(), elementPath(e), std::move(message)});
+  };
+  auto failed = [&]() -> std::optional<TreeDocument> {
+    cap.finish(file);
+    return std::nullopt;
   };
 
   XMLElement* top = dom.RootElement();
@@ -203,13 +237,18 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
     } else if (is(*e, "BehaviorTree")) {
       trees.push_back(e);
     } else {
-      report(*e, std::string("unexpected element <") + e->Name() + "> in <root>: expected <BehaviorTree>");
+      report(*e, "unexpected element <" + bt::quoted(e->Name()) + "> in <root>: expected <BehaviorTree>");
     }
     e = next;
   }
   if (trees.empty()) {
-    out.push_back({file, top->GetLineNum(), "", "no <BehaviorTree> in the file"});
-    return std::nullopt;
+    cap.add({file, top->GetLineNum(), "", "no <BehaviorTree> in the file"});
+    return failed();
+  }
+  if (trees.size() > bt::limits().max_trees) {
+    report(*trees[bt::limits().max_trees], "more than " + std::to_string(bt::limits().max_trees) +
+                                               " trees in one file (--max-trees raises the limit)");
+    return failed();
   }
   if (trees.size() == 1 && !trees[0]->Attribute("ID")) trees[0]->SetAttribute("ID", "MainTree");
   // The trees whose nodes can be checked: an ID of their own and one child. A problem with the
@@ -222,10 +261,10 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
       continue;
     }
     bool good = ids.insert(id).second;
-    if (!good) report(*t, std::string("two trees have the ID \"") + id + "\"");
+    if (!good) report(*t, "two trees have the ID \"" + bt::quoted(id) + "\"");
     for (const tinyxml2::XMLAttribute* a = t->FirstAttribute(); a; a = a->Next())
       if (std::strcmp(a->Name(), "ID") != 0 && std::strcmp(a->Name(), "_fullpath") != 0)
-        report(*t, std::string("unknown attribute ") + a->Name() + " on <BehaviorTree>");
+        report(*t, "unknown attribute " + bt::quoted(a->Name()) + " on <BehaviorTree>");
     t->DeleteAttribute("_fullpath");
     int children = 0;
     for (const XMLElement* c = t->FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
@@ -238,20 +277,22 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
 
   if (const char* format = top->Attribute("BTCPP_format");
       format && std::strcmp(format, "3") != 0 && std::strcmp(format, "4") != 0)
-    report(*top, std::string("BTCPP_format must be 3 or 4, got \"") + format + "\"");
+    report(*top, "BTCPP_format must be 3 or 4, got \"" + bt::quoted(format) + "\"");
   if (const char* main = top->Attribute("main_tree_to_execute")) {
     doc.main_ = main;
-    if (!ids.count(doc.main_)) report(*top, "main_tree_to_execute names no tree: \"" + doc.main_ + "\"");
+    if (!ids.count(doc.main_)) report(*top, "main_tree_to_execute names no tree: \"" + bt::quoted(doc.main_) + "\"");
   } else if (trees.size() == 1 && trees[0]->Attribute("ID")) {
     doc.main_ = trees[0]->Attribute("ID");
   } else {
     report(*top, "several trees and no main_tree_to_execute: say which tree runs");
   }
 
-  Normaliser normaliser(file, library, out);
-  const std::size_t beforeNormalising = out.size();
+  Normaliser normaliser(file, library, cap);
+  normaliser.textInside(*top);
+  for (XMLElement* t : trees) normaliser.textInside(*t);
+  const std::size_t beforeNormalising = cap.problems();
   for (XMLElement* t : checked) normaliser.element(*t->FirstChildElement());
-  if (out.size() != beforeNormalising) return std::nullopt;
+  if (cap.problems() != beforeNormalising) return failed();
   if (beforeChecking) {
     std::set<std::string> good;
     for (XMLElement* t : checked) good.insert(t->Attribute("ID"));
@@ -263,32 +304,64 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
         checked.push_back(t);
   }
 
-  for (XMLElement* t : checked) checkElement(*t->FirstChildElement(), library, out, file);
+  // The main tree once inlined must be within the limits before anything walks it whole.
+  if (cap.problems() == 0 && ids.count(doc.main_)) {
+    const XMLElement* main = doc.tree(doc.main_);
+    InlinedSizes sizes(library);
+    if (main && main->FirstChildElement())
+      if (const auto problem = inlinedSizeProblem(sizes.ofTree(*main->FirstChildElement()), "the main tree " + doc.main_)) {
+        report(*main, *problem);
+        return failed();
+      }
+  }
 
-  // SubTree references must not form a cycle.
-  std::map<std::string, std::vector<const XMLElement*>> refs;
+  TreeIndex index;
+  for (XMLElement* t : checked) checkElement(*t->FirstChildElement(), library, cap, file, &index);
+
+  // SubTree references must not form a cycle: a depth-first walk over the trees with a stack
+  // of its own (a valid file may chain ten thousand trees), IDs looked up in a hash table.
+  std::unordered_map<std::string, std::vector<const XMLElement*>> refs;
   for (XMLElement* t : checked) subtreeRefs(*t->FirstChildElement(), refs[t->Attribute("ID")]);
-  std::map<std::string, int> state;  // 0 new, 1 on the path, 2 done
-  std::vector<std::string> path;
-  std::function<void(const std::string&)> dfs = [&](const std::string& id) {
-    state[id] = 1;
-    path.push_back(id);
-    for (const XMLElement* r : refs[id]) {
-      const std::string target = r->Attribute("ID") ? r->Attribute("ID") : "";
-      if (!refs.count(target)) continue;  // reported by checkElement
-      if (state[target] == 1) {
+  std::unordered_map<std::string, int> state;  // 0 new, 1 on the path, 2 done
+  struct Step {
+    const std::string* id;
+    std::size_t next;
+  };
+  std::vector<Step> path;
+  for (XMLElement* t : checked) {
+    const auto start = refs.find(t->Attribute("ID"));
+    if (state[start->first] != 0) continue;
+    state[start->first] = 1;
+    path.push_back({&start->first, 0});
+    while (!path.empty()) {
+      Step& step = path.back();
+      const auto& uses = refs[*step.id];
+      if (step.next == uses.size()) {
+        state[*step.id] = 2;
+        path.pop_back();
+        continue;
+      }
+      const XMLElement* r = uses[step.next++];
+      const auto target = refs.find(r->Attribute("ID") ? r->Attribute("ID") : "");
+      if (target == refs.end()) continue;  // reported by checkElement
+      int& s = state[target->first];
+      if (s == 1) {
+        if (cap.full()) {
+          cap.drop();
+          continue;
+        }
         std::string chain;
-        for (auto it = std::find(path.begin(), path.end(), target); it != path.end(); ++it) chain += *it + " -> ";
-        report(*r, "SubTree " + target + " recurses (" + chain + target + ")");
-      } else if (state[target] == 0) {
-        dfs(target);
+        auto on = std::find_if(path.begin(), path.end(), [&](const Step& p) { return *p.id == target->first; });
+        for (; on != path.end(); ++on) chain += bt::quoted(*on->id) + " -> ";
+        report(*r, "SubTree " + target->first + " recurses (" + chain + target->first + ")");
+      } else if (s == 0) {
+        s = 1;
+        path.push_back({&target->first, 0});
       }
     }
-    path.pop_back();
-    state[id] = 2;
-  };
-  for (XMLElement* t : checked)
-    if (state[t->Attribute("ID")] == 0) dfs(t->Attribute("ID"));
+  }
+
+  cap.finish(file);
 
   if (out.size() != before) return std::nullopt;
   return doc;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bt/number_reader.h"
+
 namespace swarmbt::xml {
 namespace {
 
@@ -14,19 +16,8 @@ std::string_view trim(std::string_view s) {
   return s.substr(first, last - first + 1);
 }
 
-std::optional<double> parseNumber(std::string_view s) {
-  s = trim(s);
-  if (s.empty()) return std::nullopt;
-  // from_chars accepts no leading '+'; accept it as people write it.
-  if (s.front() == '+') s.remove_prefix(1);
-  for (char c : s)  // no "inf", "nan" or hex floats
-    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == 'e' || c == 'E' || c == '+'))
-      return std::nullopt;
-  double v = 0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || end != s.data() + s.size() || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
+/// Numbers follow the one rule of every input (bt/number_reader.h).
+std::optional<double> parseNumber(std::string_view s) { return bt::readReal(s); }
 
 bool isIdentifier(std::string_view s) {
   if (s.empty()) return false;
@@ -65,14 +56,7 @@ std::optional<ArgText> parseArgText(std::string_view text, std::string* error) {
   return fail("not a number, [r;theta] vector or {entry}");
 }
 
-bool isIntegerText(std::string_view text) {
-  const std::string_view s = trim(text);
-  std::size_t i = (!s.empty() && (s[0] == '-' || s[0] == '+')) ? 1 : 0;
-  if (i == s.size()) return false;
-  for (; i < s.size(); ++i)
-    if (!std::isdigit(static_cast<unsigned char>(s[i]))) return false;
-  return true;
-}
+bool isIntegerText(std::string_view text) { return bt::isIntegerText(text); }
 
 std::string formatReal(double value) {
   if (value == 0.0) value = 0.0;  // no "-0.000"

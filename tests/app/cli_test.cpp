@@ -539,5 +539,54 @@ TEST_F(CliTest, TickOfABadOrMissingTreeExits1) {
   EXPECT_EQ(missing.err, "none.xml: cannot read the file: No such file or directory\n");
 }
 
+// ---- issue 10: one exit-code rule, numbers, limits, files kept as they are ----------------
+
+TEST_F(CliTest, EveryUsageErrorExits1) {
+  write("t.xml", kExploration);
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"check"}, {"check", "t.xml", "--no-such-option"}, {"tick", "t.xml", "--ticks", "0"},
+        {"tick", "t.xml", "--seed", "-1"}, {"tick", "t.xml", "--seed", ""}, {"tick", "t.xml", "--seed", "18446744073709551616"},
+        {"tick", "t.xml", "--ticks", "0x10"}, {"tick", "t.xml", "--ticks", "+-1"}, {"nosuchcommand"},
+        {"check", "--max-nodes", "0", "t.xml"}}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 1) << args.size() << " " << (args.size() > 1 ? args[1] + " " + args.back() : args[0]) << ": " << r.err;
+    EXPECT_FALSE(r.err.empty());
+  }
+  EXPECT_EQ(run({"--help"}).status, 0);
+  EXPECT_EQ(run({"--version"}).status, 0);
+}
+
+TEST_F(CliTest, ASeedIsReadWhole) {
+  write("t.xml", kExploration);
+  const Result max = run({"tick", "t.xml", "--seed", "18446744073709551615"});
+  EXPECT_EQ(max.status, 0) << max.err;
+  const Result plus = run({"tick", "t.xml", "--seed", "+7"});
+  const Result seven = run({"tick", "t.xml", "--seed", "7"});
+  EXPECT_EQ(plus.status, 0) << plus.err;
+  EXPECT_EQ(plus.out, seven.out);
+}
+
+TEST_F(CliTest, LimitsAreOptionsBeforeOrAfterTheSubcommand) {
+  write("t.xml", kExploration);
+  const Result low = run({"check", "t.xml", "--max-nodes", "3"});
+  EXPECT_EQ(low.status, 1);
+  EXPECT_EQ(low.err, "t.xml:1: /BehaviorTree[MainTree]: the main tree MainTree has 6 nodes once SubTrees and behaviours "
+                     "are inlined, more than the limit of 3 (--max-nodes raises it)\n");
+  EXPECT_EQ(run({"--max-nodes", "3", "check", "t.xml"}).err, low.err);
+  EXPECT_EQ(run({"check", "t.xml", "--max-nodes", "6"}).status, 0);
+}
+
+TEST_F(CliTest, FmtInPlaceThroughASymlinkFormatsTheTargetAndKeepsTheLinkAndMode) {
+  write("target.xml", "<BehaviorTree><Movcs arg0=\"{pvote}\"   arg1=\"+1\"/></BehaviorTree>");
+  fs::permissions(work() / "target.xml", fs::perms(0640));
+  fs::create_symlink("target.xml", work() / "link.xml");
+  const Result r = run({"fmt", "-i", "link.xml"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::is_symlink(work() / "link.xml"));
+  EXPECT_EQ(read("target.xml"), "<root main_tree_to_execute=\"MainTree\">\n  <BehaviorTree ID=\"MainTree\">\n"
+                                "    <Movcs arg0=\"{pvote}\" arg1=\"1\"/>\n  </BehaviorTree>\n</root>\n");
+  EXPECT_EQ(fs::status(work() / "target.xml").permissions() & fs::perms::mask, fs::perms(0640));
+}
+
 }  // namespace
 }  // namespace swarmbt

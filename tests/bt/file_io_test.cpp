@@ -7,6 +7,7 @@
 #include <atomic>
 #include <thread>
 #include <vector>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -47,6 +48,33 @@ TEST_F(FileIoTest, WritesAndReadsBackExactly) {
   ASSERT_TRUE(bt::writeFileAtomic(path("tree.xml"), content, &error)) << error;
   EXPECT_EQ(bt::readTextFile(path("tree.xml")), content);
   EXPECT_EQ(entries(), (std::set<std::string>{"tree.xml"}));  // no temporary file left
+}
+
+TEST_F(FileIoTest, AWriteThroughASymlinkReplacesItsTargetAndKeepsTheLink) {
+  // Once `fmt -i` on a link replaced the link by a file and left the target as it was.
+  ASSERT_TRUE(bt::writeFileAtomic(path("target.xml"), "old"));
+  fs::create_directory(dir_ / "sub");
+  fs::create_symlink("../target.xml", dir_ / "sub" / "link.xml");  // relative, from another folder
+  fs::create_symlink(dir_ / "sub" / "link.xml", dir_ / "link2.xml");  // a chain of two
+  ASSERT_TRUE(bt::writeFileAtomic(path("link2.xml"), "new"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link2.xml"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "sub" / "link.xml"));
+  EXPECT_EQ(bt::readTextFile(path("target.xml")), "new");
+  EXPECT_EQ(entries(), (std::set<std::string>{"target.xml", "sub", "link2.xml"}));
+}
+
+TEST_F(FileIoTest, AReplacedFileKeepsItsMode) {
+  ASSERT_TRUE(bt::writeFileAtomic(path("script"), "old"));
+  ASSERT_EQ(::chmod(path("script").c_str(), 0750), 0);
+  ASSERT_TRUE(bt::writeFileAtomic(path("script"), "new"));
+  struct stat st;
+  ASSERT_EQ(::stat(path("script").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0750u);
+  ASSERT_TRUE(bt::writeFileAtomic(path("fresh"), "x"));  // a new file: 0644 less the umask
+  ASSERT_EQ(::stat(path("fresh").c_str(), &st), 0);
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  EXPECT_EQ(st.st_mode & 07777, 0644u & ~mask);
 }
 
 TEST_F(FileIoTest, KeepsBinaryContentAndEmptyFiles) {

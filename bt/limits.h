@@ -1,0 +1,40 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace swarmbt::bt {
+
+/// Work and size limits on everything swarmbt reads (docs/reliability.md). An input over a
+/// limit gets one diagnostic naming the limit and the option that raises it, never
+/// unbounded work. The defaults are far above every shipped example and test.
+struct Limits {
+  /// Nodes of a tree once SubTrees and behaviours are inlined (--max-nodes).
+  std::uint64_t max_nodes = 100000;
+  /// Depth of a tree once inlined, in edges from its top node (--max-depth). tinyxml2 reads
+  /// no file nested more than 500 deep, so a deeper expanded tree could not be read back.
+  int max_depth = 400;
+  /// SubTrees and behaviours inside each other, on any path (--max-nesting).
+  int max_nesting = 100;
+  /// <BehaviorTree> elements in one file (--max-trees).
+  std::size_t max_trees = 1000;
+  /// Diagnostics reported for one input file; the rest are counted in one line (--max-diagnostics).
+  std::size_t max_diagnostics = 100;
+  /// Bytes of an input value quoted in a diagnostic (--max-quoted-bytes).
+  std::size_t max_quoted_bytes = 80;
+  /// Nodes of the largest tree a GP configuration allows: a full tree of fan-out
+  /// max_children and depth max (--max-gp-nodes).
+  std::uint64_t max_gp_nodes = 2000000;
+};
+
+/// The limits in force (the defaults unless setLimits was called).
+const Limits& limits();
+/// Replaces the limits; call it before any work starts (the app does, from its options).
+void setLimits(const Limits& limits);
+
+/// `value` for a diagnostic: whole when at most limits().max_quoted_bytes long, else its start,
+/// cut at a UTF-8 character boundary, then "..." and its length ("abc... (10485760 bytes)").
+std::string quoted(std::string_view value);
+
+}  // namespace swarmbt::bt

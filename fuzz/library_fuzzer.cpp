@@ -1,0 +1,19 @@
+// libFuzzer target: the library reader with its properties (fuzz/fuzz_checks.h).
+#include <cstdio>
+#include <cstdlib>
+
+#include "fuzz/fuzz_checks.h"
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  swarmbt::fuzz::setFuzzLimits();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const unsigned char* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  if (const auto failure = swarmbt::fuzz::checkLibraryInput(text)) {
+    std::fprintf(stderr, "broken property: %s\n", failure->c_str());
+    std::abort();
+  }
+  return 0;
+}
