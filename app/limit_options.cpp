@@ -20,6 +20,7 @@ void addLimitOptions(CLI::App& app, bt::Limits& l) {
   add("--max-nesting", l.max_nesting, "SubTrees and behaviours nested in each other", bigInt);
   add("--max-trees", l.max_trees, "Trees (or behaviours) in one file", big);
   add("--max-diagnostics", l.max_diagnostics, "Problems listed per file (the rest are counted)", big);
+  add("--max-attributes", l.max_attributes, "Attributes of one XML element", big);
   add("--max-quoted-bytes", l.max_quoted_bytes, "Bytes of an input value quoted in a message", big);
   add("--max-gp-nodes", l.max_gp_nodes, "Nodes of the largest tree a GP configuration allows", big);
 }

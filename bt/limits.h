@@ -21,6 +21,8 @@ struct Limits {
   std::size_t max_trees = 1000;
   /// Diagnostics reported for one input file; the rest are counted in one line (--max-diagnostics).
   std::size_t max_diagnostics = 100;
+  /// Attributes of one XML element (--max-attributes): tinyxml2's parser is quadratic in them.
+  std::size_t max_attributes = 1000;
   /// Bytes of an input value quoted in a diagnostic (--max-quoted-bytes).
   std::size_t max_quoted_bytes = 80;
   /// Nodes of the largest tree a GP configuration allows: a full tree of fan-out

@@ -201,8 +201,8 @@ std::optional<GpConfig> readConfigFile(const std::string& path, bt::Diagnostics&
 
 std::optional<GpConfig> readConfigText(std::string_view text, const std::string& file, const std::string& base_dir,
                                        bt::Diagnostics& out) {
-  if (const int line = xml::nulByteLine(text)) {
-    out.push_back({file, line, "", xml::nulByteMessage()});
+  if (int line = 0; !xml::prescanProblem(text, line).empty()) {
+    out.push_back({file, line, "", xml::prescanProblem(text, line)});
     return std::nullopt;
   }
   tinyxml2::XMLDocument doc(true, tinyxml2::COLLAPSE_WHITESPACE);

@@ -255,6 +255,10 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
     *error = path + ": " + why;
     return std::nullopt;
   }
+  if (int line = 0; !xml::prescanProblem(*text, line).empty()) {
+    *error = path + ":" + std::to_string(line) + ": " + xml::prescanProblem(*text, line);
+    return std::nullopt;
+  }
   tinyxml2::XMLDocument doc(true, tinyxml2::COLLAPSE_WHITESPACE);
   if (doc.Parse(text->data(), text->size()) != tinyxml2::XML_SUCCESS) {
     *error = path + ":" + std::to_string(doc.ErrorLineNum()) + ": " + xml::describeXmlError(doc);

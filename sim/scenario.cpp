@@ -2,7 +2,6 @@
 
 #include <tinyxml2.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -13,6 +12,7 @@
 #include "bt/file_io.h"
 #include "bt/limits.h"
 #include "bt/number_reader.h"
+#include "bt/xml_prescan.h"
 #include "sim/constants.h"
 #include "sim/load_geometry.h"
 #include "sim/number_format.h"
@@ -215,9 +215,8 @@ bool checkScenario(const Scenario& scenario, bt::Diagnostics& out, const std::st
 
 std::optional<Scenario> readScenarioText(std::string_view text, const std::string& file, bt::Diagnostics& out) {
   tinyxml2::XMLDocument doc;
-  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {  // tinyxml2 would stop there silently
-    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n'));
-    out.push_back({file, line, "", "not well-formed XML: a NUL byte (nothing after it could be read)"});
+  if (int line = 0; !bt::prescanXml(text, line).empty()) {  // what tinyxml2 would drop or take minutes over
+    out.push_back({file, line, "", "not well-formed XML: " + bt::prescanXml(text, line)});
     return std::nullopt;
   }
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {

@@ -56,8 +56,8 @@ bool BehaviourLibrary::loadFile(const std::string& path, bt::Diagnostics& out) {
 }
 
 bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::Diagnostics& out) {
-  if (const int line = nulByteLine(text)) {
-    out.push_back({file, line, "", nulByteMessage()});
+  if (int line = 0; !prescanProblem(text, line).empty()) {
+    out.push_back({file, line, "", prescanProblem(text, line)});
     return false;
   }
   auto doc = std::make_unique<tinyxml2::XMLDocument>(true, tinyxml2::COLLAPSE_WHITESPACE);

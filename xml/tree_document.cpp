@@ -182,8 +182,8 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
                                          const std::function<void(TreeDocument&)>& beforeChecking) {
   TreeDocument doc;
   doc.file_ = file;
-  if (const int line = nulByteLine(text)) {
-    out.push_back({file, line, "", nulByteMessage()});
+  if (int line = 0; !prescanProblem(text, line).empty()) {
+    out.push_back({file, line, "", prescanProblem(text, line)});
     return std::nullopt;
   }
   tinyxml2::XMLDocument& dom = *doc.dom_;

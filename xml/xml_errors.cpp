@@ -1,6 +1,6 @@
 #include "xml/xml_errors.h"
 
-#include <algorithm>
+#include "bt/xml_prescan.h"
 
 namespace swarmbt::xml {
 
@@ -25,12 +25,9 @@ std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
   return "malformed XML: " + what;
 }
 
-int nulByteLine(std::string_view text) {
-  const auto at = text.find('\0');
-  if (at == std::string_view::npos) return 0;
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+std::string prescanProblem(std::string_view text, int& line) {
+  const std::string problem = bt::prescanXml(text, line);
+  return problem.empty() ? problem : "malformed XML: " + problem;
 }
-
-std::string nulByteMessage() { return "malformed XML: a NUL byte (a file of text holds none; nothing after it can be read)"; }
 
 }  // namespace swarmbt::xml

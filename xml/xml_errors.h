@@ -9,10 +9,8 @@ namespace swarmbt::xml {
 /// A one-line reason for a tinyxml2 parse failure ("empty file", "mismatched closing tag", ...).
 std::string describeXmlError(const tinyxml2::XMLDocument& doc);
 
-/// The 1-based line of the first NUL byte in `text`, 0 if there is none. tinyxml2 stops
-/// reading at a NUL, so whatever follows it would be dropped without a word.
-int nulByteLine(std::string_view text);
-/// The diagnostic for it.
-std::string nulByteMessage();
+/// bt::prescanXml as a diagnostic message ("malformed XML: a NUL byte ..."), "" when the text
+/// may be given to tinyxml2; `line` is set to where the problem is.
+std::string prescanProblem(std::string_view text, int& line);
 
 }  // namespace swarmbt::xml

@@ -48,7 +48,7 @@ TEST(ScenarioHostileTest, ThousandsOfOverlappingLoadsGiveTheLimitOfDiagnostics) 
 
 TEST(ScenarioHostileTest, ANulByteIsAnError) {
   EXPECT_EQ(problemsOf(std::string("<Scenario><Load porters=\"2\" x=\"-1.5\" y=\"0\"/></Scenario>\n") + '\0' + "x"),
-            "s.xml:2: not well-formed XML: a NUL byte (nothing after it could be read)\n");
+            "s.xml:2: not well-formed XML: a NUL byte (a file of text holds none; nothing after it can be read)\n");
 }
 
 }  // namespace

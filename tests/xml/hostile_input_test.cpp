@@ -213,6 +213,19 @@ TEST(HostileTreeTest, TextCdataAndNulBytesAreErrorsNotDropped) {
                                      "it can be read)"});
 }
 
+TEST(HostileTreeTest, AnElementWithAHundredThousandAttributesIsRefusedBeforeParsing) {
+  // Once a minute: tinyxml2 compares every attribute with every earlier one.
+  std::string text = "<BehaviorTree>\n<AlwaysSuccess";
+  for (int k = 0; k < 100000; ++k) text += " x" + std::to_string(k) + "=\"1\"";
+  text += "/></BehaviorTree>";
+  EXPECT_EQ(readProblems(text), std::vector<std::string>{"t.xml:2: malformed XML: an element with more than 1000 "
+                                                         "attributes (--max-attributes raises the limit)"});
+  // '=' in values, comments and CDATA is not counted.
+  std::string fine = "<BehaviorTree><!-- a=1 b=2 --><AlwaysSuccess name=\"";
+  for (int k = 0; k < 2000; ++k) fine += "=";
+  EXPECT_TRUE(readProblems(fine + "\"/></BehaviorTree>").empty());
+}
+
 TEST(HostileTreeTest, ASignAfterASignIsNotANumber) {
   EXPECT_EQ(readProblems("<BehaviorTree><Mulav arg0=\"{vvote}\" arg1=\"{vzero}\" arg2=\"+-1\" arg3=\"{vprox}\"/>"
                          "</BehaviorTree>"),
