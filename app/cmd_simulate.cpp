@@ -175,7 +175,8 @@ const bool kRegistered = registerCommand(
        sub.add_option("TREE", o->tree, "Controller tree file (every robot runs it)")->required();
        sub.add_option("--scenario", o->scenario, "Scenario file (default: the thesis' evolution scenario)")
            ->check(CLI::ExistingFile);
-       sub.add_option("--seed", o->seed, "Seed of the first run (default: the scenario's seed)")->check(unsignedInteger());
+       sub.add_option("--seed", o->seed, "Seed of the first run (default: the scenario's seed)")
+           ->check(unsignedInteger());
        sub.add_option("--runs", o->runs, "Number of runs, with seeds S, S+1, ... (default 1)")
            ->check(integerIn(1, 1000000));
        sub.add_option("--threads", o->threads, "Threads (default 0: one per hardware thread)")

@@ -25,7 +25,8 @@ struct SnapshotOptions {
 std::function<int()> setupSnapshot(CLI::App& app) {
   auto opt = std::make_shared<SnapshotOptions>();
   app.add_option("TRACE", opt->trace, "trace written by `swarmbt simulate --trace`")->required();
-  app.add_option("-t,--time", opt->time_s, "seconds since the start of the run (default: the last step)")->check(realNumber());
+  app.add_option("-t,--time", opt->time_s, "seconds since the start of the run (default: the last step)")
+      ->check(realNumber());
   app.add_option("-o,--output", opt->output, "the SVG file to write")->required();
   app.add_flag("--png", opt->png, "also write a PNG beside it (needs rsvg-convert, package librsvg2-bin)");
   return [opt] {

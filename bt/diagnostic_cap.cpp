@@ -17,8 +17,8 @@ void DiagnosticCap::add(Diagnostic d) {
 
 void DiagnosticCap::finish(const std::string& file) {
   if (dropped_ == 0 && !stopped_) return;
-  const std::string what = stopped_ ? (dropped_ ? "at least " + std::to_string(dropped_) + " more problems" : "more problems")
-                                    : std::to_string(dropped_) + " more problem" + (dropped_ == 1 ? "" : "s");
+  const std::string counted = std::to_string(dropped_) + " more problem" + (dropped_ == 1 ? "" : "s");
+  const std::string what = !stopped_ ? counted : dropped_ ? "at least " + counted : std::string("more problems");
   out_.push_back({file, 0, "",
                   what + " not shown (the first " + std::to_string(limits().max_diagnostics) +
                       " are; --max-diagnostics shows more)"});

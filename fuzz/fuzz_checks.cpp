@@ -99,7 +99,8 @@ Failure checkConfigInput(std::string_view text) {
   const std::string once = gp::writeConfigText(*c, shipped());
   const auto back = gp::readConfigText(once, "written.xml", "", out);
   if (!back) return "a written configuration does not read back: " + firstProblem(out) + "\n" + once;
-  if (gp::writeConfigText(*back, shipped()) != once) return "a configuration does not survive writing and reading:\n" + once;
+  if (gp::writeConfigText(*back, shipped()) != once)
+    return "a configuration does not survive writing and reading:\n" + once;
   return std::nullopt;
 }
 

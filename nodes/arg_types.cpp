@@ -73,8 +73,9 @@ std::optional<LiteralProblem> checkLiteral(ArgType type, double value) {
   }
   // Only integer types have finite bounds to print: f32's are ±infinity, which no int holds.
   if (t.integer && (value != std::floor(value) || value < t.min || value > t.max))
-    return LiteralProblem{
-        "an integer in " + std::to_string(static_cast<int>(t.min)) + ".." + std::to_string(static_cast<int>(t.max)), ""};
+    return LiteralProblem{"an integer in " + std::to_string(static_cast<int>(t.min)) + ".." +
+                              std::to_string(static_cast<int>(t.max)),
+                          ""};
   if (value < t.min || value > t.max)
     return LiteralProblem{"a real number in [" + fixed3(t.min) + ", " + fixed3(t.max) + "]", ""};
   return std::nullopt;

@@ -105,7 +105,9 @@ TraceHeader readHeader(const Json& line) {
       h.seed = s->get<std::uint64_t>();
     } else {
       const double seed = number(*s, "seed");
-      if (seed < 0 || seed != std::floor(seed)) throw LineError{"seed", "expected a whole number >= 0"};
+      // 2^64 and above fit no seed (a cast would be undefined: found by fuzz_trace).
+      if (!(seed >= 0 && seed < 18446744073709551616.0) || seed != std::floor(seed))
+        throw LineError{"seed", "expected a whole number in 0..18446744073709551615"};
       h.seed = static_cast<std::uint64_t>(seed);
     }
   }

@@ -167,6 +167,11 @@ TEST(TraceReader, ExplainsWhatIsWrongInTheHeader) {
   EXPECT_EQ(firstError(replaced("\"r_nest\":1.0,", "")), "t.trace:1: r_nest: missing");
   EXPECT_EQ(firstError(replaced("\"control_period\":0.1", "\"control_period\":0")),
             "t.trace:1: control_period: must be > 0");
+  // Found by fuzz_trace (fuzz/regressions/trace/): a seed past 2^64 was cast to an integer.
+  EXPECT_EQ(firstError(replaced("\"seed\":7", "\"seed\":1e30")),
+            "t.trace:1: seed: expected a whole number in 0..18446744073709551615");
+  EXPECT_EQ(firstError(replaced("\"seed\":7", "\"seed\":18446744073709551616.0")),
+            "t.trace:1: seed: expected a whole number in 0..18446744073709551615");
   // A broken header stops the reading: the step lines cannot be checked without it.
   bt::Diagnostics diagnostics;
   EXPECT_FALSE(parseTrace("{\"type\":\"header\"\n{]\n", "t.trace", diagnostics).has_value());
