@@ -28,6 +28,17 @@ std::string substitutePlaceholder(const char* text, const std::vector<std::strin
   return (k >= 0 && static_cast<std::size_t>(k) < args->size()) ? (*args)[static_cast<std::size_t>(k)] : text;
 }
 
+namespace {
+/// Whether a tree can use `name` as an element: [A-Za-z_][A-Za-z0-9_.-]*.
+bool isElementName(const std::string& name) {
+  auto letter = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
+  if (name.empty() || !letter(name[0])) return false;
+  for (char c : name)
+    if (!(letter(c) || (c >= '0' && c <= '9') || c == '-' || c == '.')) return false;
+  return true;
+}
+}  // namespace
+
 BehaviourLibrary::BehaviourLibrary() = default;
 BehaviourLibrary::BehaviourLibrary(BehaviourLibrary&&) noexcept = default;
 BehaviourLibrary& BehaviourLibrary::operator=(BehaviourLibrary&&) noexcept = default;
@@ -107,10 +118,24 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
       continue;
     }
     b.name = id;
+    if (!isElementName(b.name)) {  // found by fuzz_library: a behaviour no tree could ever use
+      report(*t, "a behaviour's ID is its element name in trees: letters, digits, '_', '-' and '.', starting with a "
+                 "letter or '_', got \"" + bt::quoted(b.name) + "\"");
+      continue;
+    }
     if (nodes::findNode(b.name) || b.name == "SubTree") {
       report(*t, "behaviour " + b.name + " has the name of a primitive node");
       continue;
     }
+    // Names the tree reader gives a meaning of its own (explicit syntax, Groot's forms): a
+    // behaviour so named could never be called.
+    for (const char* reserved : {"SubTreePlus", "Action", "Condition", "Control", "Decorator",
+                                 "BehaviorTree", "root", "TreeNodesModel", "Parallel", "ParallelAll"})
+      if (b.name == reserved) {
+        report(*t, "behaviour " + b.name + " has a name the tree reader reserves");
+        b.name.clear();
+      }
+    if (b.name.empty()) continue;
     const Behaviour* earlier = find(b.name);
     if (const auto it = addedIndex.find(b.name); it != addedIndex.end()) earlier = &added[it->second];
     if (earlier) {

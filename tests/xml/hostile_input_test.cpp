@@ -177,6 +177,34 @@ TEST(HostileLibraryTest, AnErrorUsedManyTimesWithinTheLimitsIsReportedAtMostTheL
   EXPECT_EQ(out.back().format(), "lib.xml: 3995 more problems not shown (the first 100 are; --max-diagnostics shows more)");
 }
 
+TEST(HostileLibraryTest, ABehaviourIdThatNoTreeCanUseIsAnError) {
+  // Found by fuzz_library (fuzz/regressions/library/): such a behaviour loaded and could never be called.
+  for (const char* id : {"Wander on", "1st", "a<b", "x\"y"}) {
+    xml::BehaviourLibrary library = xml::BehaviourLibrary::shipped();
+    bt::Diagnostics out;
+    std::string escaped;
+    for (const char* p = id; *p; ++p) escaped += *p == '<' ? "&lt;" : *p == '"' ? "&quot;" : std::string(1, *p);
+    EXPECT_FALSE(library.load("<root><BehaviorTree ID=\"" + escaped + "\"><AlwaysSuccess/></BehaviorTree></root>",
+                              "lib.xml", out));
+    ASSERT_EQ(out.size(), 1u) << id;
+    EXPECT_EQ(out[0].format(), std::string("lib.xml:1: /BehaviorTree[") + id +
+                                   "]: a behaviour's ID is its element name in trees: letters, digits, '_', '-' and "
+                                   "'.', starting with a letter or '_', got \"" + id + "\"");
+  }
+  for (const char* reserved : {"Action", "SubTreePlus", "TreeNodesModel", "root"}) {
+    xml::BehaviourLibrary library = xml::BehaviourLibrary::shipped();
+    bt::Diagnostics out;
+    EXPECT_FALSE(library.load(std::string("<root><BehaviorTree ID=\"") + reserved +
+                                  "\"><AlwaysSuccess/></BehaviorTree></root>", "lib.xml", out));
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0].message, std::string("behaviour ") + reserved + " has a name the tree reader reserves");
+  }
+  xml::BehaviourLibrary library = xml::BehaviourLibrary::shipped();
+  bt::Diagnostics out;
+  EXPECT_TRUE(library.load("<root><BehaviorTree ID=\"_my-Wander.2\"><AlwaysSuccess/></BehaviorTree></root>", "l.xml", out))
+      << bt::formatAll(out);
+}
+
 TEST(HostileTreeTest, ManyBadSiblingsGiveTheLimitOfDiagnosticsAndACount) {
   // Once minutes: every message recounted 10^5 siblings for its path.
   std::string text = "<root><BehaviorTree ID=\"M\"><ReactiveSequence>\n";
