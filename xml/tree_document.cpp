@@ -88,7 +88,8 @@ class Normaliser {
   void textInside(const XMLElement& e) {
     if (out_.full()) return;
     for (const tinyxml2::XMLNode* n = e.FirstChild(); n; n = n->NextSibling())
-      if (const tinyxml2::XMLText* t = n->ToText()) {
+      if (const tinyxml2::XMLText* t = n->ToText();
+          t && (t->CData() || std::string_view(t->Value()).find_first_not_of(" \t\r\n") != std::string_view::npos)) {
         report(e, std::string(t->CData() ? "CDATA" : "text") + " \"" + bt::quoted(t->Value()) + "\" inside <" +
                       e.Name() + ">: a node has attributes and child elements only");
         return;
