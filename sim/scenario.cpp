@@ -4,10 +4,15 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <set>
 
+#include "bt/diagnostic_cap.h"
 #include "bt/file_io.h"
+#include "bt/limits.h"
+#include "bt/number_reader.h"
+#include "bt/xml_prescan.h"
 #include "sim/constants.h"
 #include "sim/load_geometry.h"
 #include "sim/number_format.h"
@@ -52,14 +57,22 @@ constexpr std::size_t kMaxLoads = 4096;
 class Checker {
  public:
   Checker(bt::Diagnostics& out, const std::string& file) : out_(out), file_(file) {}
+  ~Checker() { out_.finish(file_); }
   void error(int line, std::string path, std::string message) {
-    out_.push_back({file_, line, std::move(path), std::move(message)});
+    out_.add({file_, line, std::move(path), std::move(message)});
     ok_ = false;
   }
   bool ok() const { return ok_; }
+  /// No room for more diagnostics: a check that could only add more stops (a file of
+  /// thousands of overlapping loads is not millions of lines).
+  bool full() {
+    if (!out_.full()) return false;
+    out_.stopCounting();
+    return true;
+  }
 
  private:
-  bt::Diagnostics& out_;
+  bt::DiagnosticCap out_;
   const std::string& file_;
   bool ok_ = true;
 };
@@ -129,7 +142,7 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
       inside = inside && p.x > a.xmin_m && p.x < a.xmax_m && p.y > a.ymin_m && p.y < a.ymax_m;
     }
     if (!inside) c.error(line, path, note + "the load does not fit inside the arena at this pose");
-    for (std::size_t j = 0; j < outlines.size(); ++j) {
+    for (std::size_t j = 0; j < outlines.size() && !c.full(); ++j) {
       if (outlines[j].empty()) continue;
       // Loads whose circumscribed circles are apart cannot overlap (a cheap first test).
       const double dx = s.loads[j].x_m - l.x_m, dy = s.loads[j].y_m - l.y_m, apart = radii[j] + g.circumradius_m + 1e-9;
@@ -147,9 +160,10 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
 class Reader {
  public:
   Reader(bt::Diagnostics& out, const std::string& file) : out_(out), file_(file) {}
+  ~Reader() { out_.finish(file_); }
 
   void error(const tinyxml2::XMLElement* e, const std::string& path, std::string message) {
-    out_.push_back({file_, e ? e->GetLineNum() : 0, path, std::move(message)});
+    out_.add({file_, e ? e->GetLineNum() : 0, path, std::move(message)});
     ok_ = false;
     ++errors_;
   }
@@ -165,7 +179,7 @@ class Reader {
         known = known || std::string(name) == a->Name();
         list += list.empty() ? name : std::string(", ") + name;
       }
-      if (!known) error(e, path, "unknown attribute " + std::string(a->Name()) + " (expected " + list + ")");
+      if (!known) error(e, path, "unknown attribute " + bt::quoted(a->Name()) + " (expected " + list + ")");
     }
   }
   // A real number attribute; `target` unchanged when absent (or `required` reports it).
@@ -175,13 +189,12 @@ class Reader {
       if (required) error(e, path, "missing attribute " + std::string(name));
       return;
     }
-    char* end = nullptr;
-    const double v = std::strtod(text, &end);
-    if (end == text || *end != '\0' || !std::isfinite(v)) {
-      error(e, path, std::string(name) + " must be a number, got \"" + text + "\"");
+    const auto v = bt::readReal(text);  // the one number rule (bt/number_reader.h)
+    if (!v) {
+      error(e, path, std::string(name) + " must be a number, got \"" + bt::quoted(text) + "\"");
       return;
     }
-    target = v;
+    target = *v;
   }
   template <class Int>
   void integer(const tinyxml2::XMLElement* e, const std::string& path, const char* name, Int& target, bool required = false) {
@@ -190,13 +203,22 @@ class Reader {
       if (required) error(e, path, "missing attribute " + std::string(name));
       return;
     }
-    char* end = nullptr;
-    const long long v = std::strtoll(text, &end, 10);
-    if (end == text || *end != '\0' || v < 0) {
-      error(e, path, std::string(name) + " must be a non-negative integer, got \"" + text + "\"");
+    // Never narrowed: a count of 2^32 + 16 is an error, not 16.
+    std::optional<std::uint64_t> v;
+    if constexpr (std::numeric_limits<Int>::is_signed) {
+      if (const auto x = bt::readInteger(text, 0, static_cast<std::int64_t>(std::numeric_limits<Int>::max())))
+        v = static_cast<std::uint64_t>(*x);
+    } else {
+      v = bt::readUnsigned(text);
+    }
+    if (!v || *v > static_cast<std::uint64_t>(std::numeric_limits<Int>::max())) {
+      const bool integer = bt::isIntegerText(text) && std::string_view(text).find('-') == std::string_view::npos;
+      error(e, path, std::string(name) + (integer ? " must be an integer in 0.." + std::to_string(std::numeric_limits<Int>::max())
+                                                  : std::string(" must be a non-negative integer")) +
+                         ", got \"" + bt::quoted(text) + "\"");
       return;
     }
-    target = static_cast<Int>(v);
+    target = static_cast<Int>(*v);
   }
   // A list of porter counts, "2" or "2,3,4" (commas or spaces), each kMinPorters..kMaxPorters (2..8).
   void portersList(const tinyxml2::XMLElement* e, const std::string& path, std::vector<int>& target) {
@@ -239,7 +261,7 @@ class Reader {
   }
 
  private:
-  bt::Diagnostics& out_;
+  bt::DiagnosticCap out_;
   const std::string& file_;
   bool ok_ = true;
   int errors_ = 0;
@@ -379,6 +401,10 @@ bool checkScenario(const Scenario& scenario, bt::Diagnostics& out, const std::st
 
 std::optional<Scenario> readScenarioText(std::string_view text, const std::string& file, bt::Diagnostics& out) {
   tinyxml2::XMLDocument doc;
+  if (int line = 0; !bt::prescanXml(text, line).empty()) {  // what tinyxml2 would drop or take minutes over
+    out.push_back({file, line, "", "not well-formed XML: " + bt::prescanXml(text, line)});
+    return std::nullopt;
+  }
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
     out.push_back({file, doc.ErrorLineNum(), "", std::string("not well-formed XML: ") + doc.ErrorStr()});
     return std::nullopt;

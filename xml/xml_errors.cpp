@@ -1,5 +1,7 @@
 #include "xml/xml_errors.h"
 
+#include "bt/xml_prescan.h"
+
 namespace swarmbt::xml {
 
 std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
@@ -21,6 +23,11 @@ std::string describeXmlError(const tinyxml2::XMLDocument& doc) {
     default: what = doc.ErrorName(); break;
   }
   return "malformed XML: " + what;
+}
+
+std::string prescanProblem(std::string_view text, int& line) {
+  const std::string problem = bt::prescanXml(text, line);
+  return problem.empty() ? problem : "malformed XML: " + problem;
 }
 
 }  // namespace swarmbt::xml

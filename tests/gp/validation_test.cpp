@@ -273,7 +273,9 @@ TEST(ValidatedRun, TheBudgetStopsTheRunBeforeAGenerationCouldExceedIt) {
   const auto used = [](const gp::GenerationSummary& s) { return s.evaluations + s.validation_evaluations; };
   EXPECT_LE(used(seen.back()), 150u);
   EXPECT_GT(used(seen.back()) + 44, 150u);  // one more generation could have gone past it
-  if (seen.size() > 1) EXPECT_LE(used(seen[seen.size() - 2]) + 44, 150u);
+  if (seen.size() > 1) {
+    EXPECT_LE(used(seen[seen.size() - 2]) + 44, 150u);
+  }
   EXPECT_EQ(outcome.last_generation, static_cast<int>(seen.size()) - 1);
   // Resuming the finished run adds nothing.
   const auto again = run(dir, c, true);

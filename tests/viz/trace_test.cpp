@@ -169,6 +169,11 @@ TEST(TraceReader, ExplainsWhatIsWrongInTheHeader) {
             "t.trace:1: control_period: must be > 0");
   EXPECT_EQ(firstError(replaced("\"lifting_points\":", "\"hole\":[[0,0],[1,0]],\"lifting_points\":")),
             "t.trace:1: loads[0].hole: needs at least 3 points");
+  // Found by fuzz_trace (fuzz/regressions/trace/): a seed past 2^64 was cast to an integer.
+  EXPECT_EQ(firstError(replaced("\"seed\":7", "\"seed\":1e30")),
+            "t.trace:1: seed: expected a whole number in 0..18446744073709551615");
+  EXPECT_EQ(firstError(replaced("\"seed\":7", "\"seed\":18446744073709551616.0")),
+            "t.trace:1: seed: expected a whole number in 0..18446744073709551615");
   // A broken header stops the reading: the step lines cannot be checked without it.
   bt::Diagnostics diagnostics;
   EXPECT_FALSE(parseTrace("{\"type\":\"header\"\n{]\n", "t.trace", diagnostics).has_value());
