@@ -4,11 +4,16 @@
 include(GoogleTest)
 set(SWARMBT_TEST_MODULES bt nodes xml groot sim gp viz app api fuzz CACHE STRING
     "Test programs to build (a sanitizer build may take only some)")
+set(SWARMBT_TEST_SOURCES "" CACHE STRING
+    "A regular expression: build only the test sources whose paths match it (empty: all; the TSan build takes a few)")
 if(SWARMBT_MPI)
   list(APPEND SWARMBT_TEST_MODULES mpi)  # `mpirun -n 3 swarmbt evolve`: built only with MPI
 endif()
 foreach(module ${SWARMBT_TEST_MODULES})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(SWARMBT_TEST_SOURCES)
+    list(FILTER sources INCLUDE REGEX "${SWARMBT_TEST_SOURCES}")
+  endif()
   if(NOT sources)
     continue()
   endif()
