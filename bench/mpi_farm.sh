@@ -11,7 +11,9 @@ generations=${2:-4}
 exe="$build/app/swarmbt"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mpirun=(mpirun --oversubscribe)
+# --bind-to none: Open MPI binds each rank to one core by default, which keeps rank 0's
+# simulation thread and its message loop on one core (110 instead of 129 simulations/s here).
+mpirun=(mpirun --oversubscribe --bind-to none)
 if [[ $(id -u) -eq 0 ]]; then mpirun+=(--allow-run-as-root); fi
 
 # measure LABEL THREADS [LAUNCHER...]
