@@ -15,6 +15,7 @@
 #include "bt/xml_prescan.h"
 #include "sim/constants.h"
 #include "sim/load_geometry.h"
+#include "sim/noise_reading.h"
 #include "sim/number_format.h"
 #include "sim/scenario_generation.h"
 #include "bt/xml_escape.h"
@@ -43,7 +44,7 @@ namespace {
 
 // Where each part of a scenario came from, for diagnostics.
 struct Origins {
-  int root = 0, arena = 0, nest = 0, robots = 0, times = 0, agreement = 0;
+  int root = 0, arena = 0, nest = 0, robots = 0, times = 0, agreement = 0, failures = 0;
   std::vector<int> markers, loads;
   std::vector<std::string> loadPaths;  // per load: the element that made it, if not <Load>[i]
   std::vector<std::string> loadNotes;  // per load: "load 17 (row 2, column 3): " for a generated one
@@ -113,6 +114,8 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
     c.error(at.times, "/Scenario/Times", "explore must be between 0 and 100000 s, got " + formatShortest(s.t_explore_s));
   if (!(s.t_sim_s >= kControlPeriod_s && s.t_sim_s <= 1e5))
     c.error(at.times, "/Scenario/Times", "control must be between 0.1 and 100000 s, got " + formatShortest(s.t_sim_s));
+
+  if (const auto problem = failuresProblem(s)) c.error(at.failures, "/Scenario/Failures", *problem);
 
   if (s.loads.empty()) c.error(at.root, "/Scenario", "a scenario needs at least one <Load>");
   if (s.loads.size() > kMaxLoads)
@@ -500,6 +503,13 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
         s.flood_all_loads = true;
       else if (std::string(flooding) != "large")
         rd.error(e, path, "flooding must be \"large\" or \"all\", got \"" + std::string(flooding) + "\"");
+    } else if (tag == "Noise" || tag == "Failures" || tag == "Task") {  // sim/noise_model.cpp
+      if (tag == "Failures") at.failures = e->GetLineNum();
+      bt::Diagnostics found;
+      if (tag == "Noise") readNoiseElement(*e, file, path, s, found);
+      else if (tag == "Failures") readFailuresElement(*e, file, path, s, found);
+      else readTaskElement(*e, file, path, s, found);
+      for (bt::Diagnostic& d : found) rd.error(e, d.path, std::move(d.message));
     } else if (tag == "Load") {
       rd.onlyAttributes(e, path, {"porters", "x", "y", "angle"});
       LoadSpec l;
@@ -520,7 +530,8 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
     } else {
       rd.error(e, path,
                "unknown element <" + tag +
-                   "> (expected <Arena>, <Nest>, <Robots>, <Times>, <Agreement>, <Load>, <LoadGrid> or <LoadScatter>)");
+                   "> (expected <Arena>, <Nest>, <Robots>, <Times>, <Agreement>, <Noise>, <Failures>, <Task>, <Load>, "
+                   "<LoadGrid> or <LoadScatter>)");
     }
   }
   if (!explicitMarkers) s.nest_markers = defaultNestMarkers(s.arena_width_m, s.arena_height_m);
@@ -552,6 +563,7 @@ std::string writeScenarioText(const Scenario& s) {
        n(s.start.xmax_m) + "\" ymin=\"" + n(s.start.ymin_m) + "\" ymax=\"" + n(s.start.ymax_m) + "\"/>\n";
   t += "  <Times explore=\"" + n(s.t_explore_s) + "\" control=\"" + n(s.t_sim_s) + "\"/>\n";
   if (s.flood_all_loads) t += "  <Agreement flooding=\"all\"/>\n";
+  t += noiseScenarioText(s);
   for (const LoadSpec& l : s.loads)
     t += "  <Load porters=\"" + std::to_string(l.porters) + "\" x=\"" + n(l.x_m) + "\" y=\"" + n(l.y_m) +
          "\" angle=\"" + n(l.angle_rad) + "\"/>\n";

@@ -7,6 +7,7 @@
 
 #include "bt/diagnostic.h"
 #include "bt/vec2.h"
+#include "sim/noise_model.h"
 
 namespace swarmbt::sim {
 
@@ -40,6 +41,13 @@ struct Scenario {
   /// porters and flooded agreement for larger ones; true (`<Agreement flooding="all"/>`):
   /// flooded agreement for every load.
   bool flood_all_loads = false;
+  /// Sensor, camera, motor and message noise (`<Noise>`, docs/noise.md); all off by default.
+  NoiseModel noise;
+  /// Robots that fail for good (`<Failures>`, docs/noise.md); none by default.
+  FailureModel failures;
+  /// The continuous task (`<Task continuous="true"/>`): a delivered load reappears at its start
+  /// pose, so deliveries per run are unbounded (docs/simulator.md, "The continuous task").
+  bool loads_return = false;
 
   /// Whether the porters of an m-porter load agree by flooding (else by SPEC §8 directly).
   bool floods(int porters) const { return flood_all_loads || porters >= kFloodedPorters; }
