@@ -32,11 +32,13 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 World::World(const Scenario& scenario, std::uint64_t seed) : scenario_(scenario) {
   build(randomPlacement(scenario, seed));
+  setUpNoise(seed);
 }
 
 World::World(const Scenario& scenario, const std::vector<RobotPlacement>& robots) : scenario_(scenario) {
   scenario_.robots = static_cast<int>(robots.size());
   build(robots);
+  setUpNoise(scenario_.seed);
 }
 
 World::~World() = default;
@@ -197,7 +199,7 @@ void World::control(std::span<bt::Tree* const> controllers) {
     Robot& r = robots_[i];
     bt::Tree* tree = i < controllers.size() ? controllers[i] : nullptr;
     if (i + 1 < controllers.size() && controllers[i + 1] != nullptr) controllers[i + 1]->prefetch();  // a hint
-    if (tree == nullptr) {
+    if (tree == nullptr || failed(i)) {
       setVote(i, 0.0, {});
       continue;
     }
@@ -218,6 +220,10 @@ void World::setVote(std::size_t robot, double pvote, bt::Vec2 vvote_heading) {
 }
 
 void World::communicate() {
+  if (imperfectMessages_) {
+    communicateImperfect();  // world_noise.cpp
+    return;
+  }
   const std::size_t n = robots_.size();
   // Robots of loads that agree by flooding are decided by agreeByFlooding; the rest by the
   // direct rule below (SPEC §8). No robot of one kind ever shares a group with the other.
@@ -245,7 +251,7 @@ void World::communicate() {
     group[i] = (l != 0 && count >= robots_[i].multiplicity) ? l : 0;
   }
   for (std::size_t i = 0; i < n; ++i) robots_[i].state.group = group[i];
-  if (anyFloodedLoad_) agreeByFlooding(flooded);
+  if (anyFloodedLoad_) agreeByFlooding(flooded, [this](std::size_t i) { return neighbours(i); });
 
   // Negotiation (eq 7.17, 7.18 as amended in SPEC §8): sum the votes of the neighbours of the
   // same non-zero group; no motion while the group's platform command is non-zero.
@@ -291,6 +297,8 @@ void World::act() {
     }
   }
   for (Robot& r : robots_) r.state.target_mps = targetVelocity(r.state.vgoal, r.toBody);
+  if (noisyMotors_ || !failed_.empty())
+    for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i].state.target_mps = noisyTarget(i, robots_[i].state.target_mps);
 }
 
 void World::lift(std::size_t k) {
@@ -343,14 +351,16 @@ void World::lower(std::size_t k) {
 
 void World::physics() {
   for (int sub = 0; sub < kPhysicsStepsPerControl; ++sub) {
-    for (Robot& r : robots_) {
+    for (std::size_t i = 0; i < robots_.size(); ++i) {
+      Robot& r = robots_[i];
       double mass = kRobotMass_kg;
       if (r.state.carrying >= 0) {
         const LoadGeometry& g = loads_[static_cast<std::size_t>(r.state.carrying)].state.geometry;
         mass += g.mass_kg / g.porters;
       }
       const bt::Vec2 v = fromB2(r.body->GetLinearVelocity());
-      const bt::Vec2 force = (mass / kForceTau_s) * (r.state.target_mps - v);
+      bt::Vec2 force = (mass / kForceTau_s) * (r.state.target_mps - v);
+      if (noisyMotors_) force = force + forceNoise(i);
       r.body->ApplyForceToCenter(toB2(force), true);
     }
     world_->Step(static_cast<float>(kPhysicsStep_s), kVelocityIterations, kPositionIterations);
@@ -378,6 +388,7 @@ void World::beginScoring() {
     std::fill(l.coverSteps.begin(), l.coverSteps.end(), 0);
     l.state.lifted = l.state.status == LoadStatus::Carried;
   }
+  scheduleFailures();
 }
 
 bool World::allDelivered() const {

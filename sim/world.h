@@ -9,6 +9,8 @@
 #include "bt/vec2.h"
 #include "sim/flooded_agreement.h"
 #include "sim/load_geometry.h"
+#include "sim/message_channel.h"
+#include "sim/noise_draws.h"
 #include "sim/percept.h"
 #include "sim/rotation.h"
 #include "sim/scenario.h"
@@ -117,7 +119,16 @@ class World {
   /// The robots within r_bcam = r_comms of robot i at the latest sensing, ascending index.
   std::span<const std::uint32_t> neighbours(std::size_t i) const { return near_.of(i); }
   /// The robots whose message of the previous step robot i received, ascending index.
-  std::span<const std::uint32_t> heardFrom(std::size_t i) const { return heard_.of(i); }
+  std::span<const std::uint32_t> heardFrom(std::size_t i) const {
+    return imperfectMessages_ ? channel_.senders(i) : heard_.of(i);
+  }
+
+  /// Whether robot i has failed (docs/noise.md, "Failures"): it no longer senses, decides,
+  /// sends or drives; it still collides and, if it was carrying, still holds its load.
+  bool failed(std::size_t i) const { return !failed_.empty() && failed_[i] != 0; }
+  /// The control step robot i fails at (counted like steps()), or −1 if it never does; known
+  /// once the scoring has begun.
+  long failureStep(std::size_t i) const { return failAt_.empty() ? -1 : failAt_[i]; }
 
   /// Stage timing (off by default; it costs a few clock reads per step).
   void enableTiming(bool on) { timing_ = on; }
@@ -153,10 +164,20 @@ class World {
   void senseCamera(std::size_t i);
   bool agreesByFlooding(std::size_t robot) const;
   double groupShare(std::size_t robot) const;
-  void agreeByFlooding(const std::vector<unsigned char>& flooded);
+  void agreeByFlooding(const std::vector<unsigned char>& flooded, const FloodedAgreement::Hearing& hears);
   void lift(std::size_t load);
   void lower(std::size_t load);
   void buildSpatialIndex();  // the grids' cells; nest markers filed (world_sensing.cpp)
+  // Noise and faults (world_noise.cpp, docs/noise.md).
+  void setUpNoise(std::uint64_t seed);
+  void scheduleFailures();
+  void updateFailures();
+  void perturbProximity(std::size_t i);
+  bool perceive(std::size_t i, bt::Vec2& offset);  // false: missed; else offset with range and bearing noise
+  void senseNeighboursNoisy(std::size_t i, const Rotation& toHeading);
+  void communicateImperfect();
+  bt::Vec2 noisyTarget(std::size_t i, bt::Vec2 target_mps);
+  bt::Vec2 forceNoise(std::size_t i);
   void indexLoads();         // loadGrid_ from the loads' current poses
 
   Scenario scenario_;
@@ -173,6 +194,15 @@ class World {
   FloodedAgreement agreement_{0};
   std::vector<unsigned char> flooded_;  // per robot, this step: agrees by flooding
   bool anyFloodedLoad_ = false;
+  // Noise and faults: all empty or false when the scenario has none (the perfect world).
+  bool noisySensing_ = false, noisyMotors_ = false;
+  bool imperfectMessages_ = false;  // loss, delay or failures: messages go through channel_
+  std::vector<NoiseDraws> senseDraws_, motorDraws_, messageDraws_;  // per robot
+  NoiseDraws failureDraws_;
+  std::vector<unsigned char> failed_;  // per robot (empty without failures)
+  std::vector<long> failAt_;           // per robot: the step it fails at, or −1
+  MessageChannel channel_;
+  std::vector<Message> sent_;          // this step's messages (scratch)
   long steps_ = 0;        // control steps done (physics() counts them)
   long scoreStart_ = 0;   // steps_ when the scoring began
   bool scoring_ = false;

@@ -24,6 +24,10 @@ double World::groupShare(std::size_t i) const {
   int known = 0;
   if (scenario_.floods(m)) {
     known = agreement_.pointsKnown(i, l, r.percept.lifting_point);
+  } else if (imperfectMessages_) {  // the same from what arrived (world_noise.cpp)
+    known = 1;
+    for (const MessageChannel::Received& m : channel_.inbox(i))
+      if (m.message.load == l) ++known;
   } else {  // itself and the robots whose previous message reported l
     known = 1;
     for (const std::uint32_t j : heardFrom(i))
@@ -32,7 +36,7 @@ double World::groupShare(std::size_t i) const {
   return static_cast<double>(std::min(known, m)) / m;
 }
 
-void World::agreeByFlooding(const std::vector<unsigned char>& flooded) {
+void World::agreeByFlooding(const std::vector<unsigned char>& flooded, const FloodedAgreement::Hearing& hears) {
   const std::size_t n = robots_.size();
   std::vector<FloodedAgreement::Porter> porters(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -48,7 +52,7 @@ void World::agreeByFlooding(const std::vector<unsigned char>& flooded) {
     }
   }
   std::vector<FloodedAgreement::Decision> decisions(n);
-  agreement_.step(steps_, porters, [this](std::size_t i) { return neighbours(i); }, decisions);
+  agreement_.step(steps_, porters, hears, decisions);
   for (std::size_t i = 0; i < n; ++i) {
     if (!flooded[i]) continue;
     RobotState& s = robots_[i].state;

@@ -63,6 +63,7 @@ void World::indexLoads() {
 
 void World::sense() {
   const std::size_t n = robots_.size();
+  if (!failAt_.empty()) updateFailures();
   // Pose and heading ϕ: the direction of the velocity, kept while (nearly) still.
   for (Robot& r : robots_) {
     RobotState& s = r.state;
@@ -89,6 +90,7 @@ void World::sense() {
     const Rotation toHeading = r.fromHeading.inverse();  // global -> heading frame
 
     senseProximity(i);
+    if (noisySensing_) perturbProximity(i);
     bt::Vec2 prox;
     bool anyObstacle = false;
     for (std::size_t j = 0; j < kProxSensors; ++j) {
@@ -98,30 +100,34 @@ void World::sense() {
     p.vprox = anyObstacle ? Rotation(s.theta_rad - s.heading_rad)(prox) : bt::Vec2{};  // body -> heading frame
 
     // Body cameras (no occlusion) and last step's messages.
-    p.neighbours = 0;
-    p.recruiters = 0;
-    p.porters = 0;
-    bt::Vec2 attr, recr;
-    const std::span<const std::uint32_t> heard = heard_.of(i);
-    if (s.group > 0)
-      for (const std::uint32_t j : heard)
-        if (robots_[j].state.group == s.group) ++p.porters;
-    auto h = heard.begin();  // both lists ascend: walk them together
-    for (const std::uint32_t j : near_.of(i)) {
-      const bt::Vec2 d = positions_[j] - s.position_m;  // = robots_[j].state.position_m
-      const double range = fastLength(d);
-      const bt::Vec2 term = range > 0 ? (1.0 / (1.0 + range)) * (1.0 / range) * d : bt::Vec2{};
-      ++p.neighbours;
-      attr = attr + term;
-      while (h != heard.end() && *h < j) ++h;
-      const bool heardJ = h != heard.end() && *h == j;
-      if (heardJ && robots_[j].messageLoad != 0 && robots_[j].state.group == 0) {
-        ++p.recruiters;
-        recr = recr + term;
+    if (noisySensing_ || imperfectMessages_) {
+      senseNeighboursNoisy(i, toHeading);  // world_noise.cpp
+    } else {
+      p.neighbours = 0;
+      p.recruiters = 0;
+      p.porters = 0;
+      bt::Vec2 attr, recr;
+      const std::span<const std::uint32_t> heard = heard_.of(i);
+      if (s.group > 0)
+        for (const std::uint32_t j : heard)
+          if (robots_[j].state.group == s.group) ++p.porters;
+      auto h = heard.begin();  // both lists ascend: walk them together
+      for (const std::uint32_t j : near_.of(i)) {
+        const bt::Vec2 d = positions_[j] - s.position_m;  // = robots_[j].state.position_m
+        const double range = fastLength(d);
+        const bt::Vec2 term = range > 0 ? (1.0 / (1.0 + range)) * (1.0 / range) * d : bt::Vec2{};
+        ++p.neighbours;
+        attr = attr + term;
+        while (h != heard.end() && *h < j) ++h;
+        const bool heardJ = h != heard.end() && *h == j;
+        if (heardJ && robots_[j].messageLoad != 0 && robots_[j].state.group == 0) {
+          ++p.recruiters;
+          recr = recr + term;
+        }
       }
+      p.vattr = p.neighbours > 0 ? toHeading(attr) : bt::Vec2{1.0, 0.0};
+      p.vrecr = p.recruiters > 0 ? toHeading(recr) : bt::Vec2{1.0, 0.0};
     }
-    p.vattr = p.neighbours > 0 ? toHeading(attr) : bt::Vec2{1.0, 0.0};
-    p.vrecr = p.recruiters > 0 ? toHeading(recr) : bt::Vec2{1.0, 0.0};
 
     // Nest: the nearest marker within r_bcam (of equally near ones the first). The grid
     // gives every marker within 1 m; a farther nearest one would not be seen anyway.
@@ -137,6 +143,12 @@ void World::sense() {
         toMarker = d;
       }
     });
+    if (noisySensing_ && best2 <= kCameraRange_m * kCameraRange_m) {
+      if (perceive(i, toMarker))
+        best2 = toMarker.x * toMarker.x + toMarker.y * toMarker.y;
+      else
+        best2 = std::numeric_limits<double>::infinity();
+    }
     const double best = std::sqrt(best2);
     p.nest_seen = best <= kCameraRange_m;
     p.nest_range_m = p.nest_seen ? best : 0.0;
@@ -284,6 +296,16 @@ void World::senseCamera(std::size_t i) {
     p.multiplicity = onMarker ? l.state.geometry.porters : 0;
   }
   if (p.seen_load < 0) return;
+  if (noisySensing_) {
+    // The camera's view with noise (docs/noise.md): a missed load is not seen at all in this
+    // step (seen_load and lifting_point, the ground truth of the coverage, stay).
+    if (!perceive(i, bestDir)) {
+      p.load_id = 0;
+      p.multiplicity = 0;
+      return;
+    }
+    bestRange = fastLength(bestDir);
+  }
   p.load_seen = true;
   p.lift_range_m = bestRange;
   s.load_seen = p.load_id;
