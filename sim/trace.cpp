@@ -73,6 +73,12 @@ void JsonLinesTrace::step(const World& world) {
   line["phase"] = world.scoring() ? "control" : "explore";
   line["robots"] = std::move(robots);
   line["loads"] = std::move(loads);
+  if (world.scenario().failures.any()) {  // docs/noise.md: only with <Failures>
+    Json failed = Json::array();
+    for (std::size_t i = 0; i < world.robotCount(); ++i)
+      if (world.failed(i)) failed.push_back(i);
+    line["failed"] = std::move(failed);
+  }
   text_ += bt::jsonText(line) + "\n";
 }
 

@@ -350,6 +350,25 @@ TEST(Failures, AFailedPorterKeepsItsShareAndTheOtherHoldsStill) {
   EXPECT_NEAR(world.load(0).position_m.y, at.y, 0.01);
 }
 
+TEST(Failures, TheTraceListsTheFailedRobotsOnlyWhenThereAreFailures) {
+  const auto controller = TreeFactory::fromFile("examples/controllers/transport.xml");
+  const auto explore = TreeFactory::fromText(kExplore);
+  Scenario s = scenarioOf("  <Times explore=\"1\" control=\"3\"/>\n  <Failures robots=\"2\" from=\"1\" to=\"1.1\"/>");
+  JsonLinesTrace failing, plain;
+  evaluate(s, explore.factory(), controller.factory(), 4, &failing);
+  s.failures = {};
+  evaluate(s, explore.factory(), controller.factory(), 4, &plain);
+  EXPECT_EQ(plain.text().find("\"failed\""), std::string::npos);
+  // Steps 1..20 before the failures at controller step 10 (run step 20), then two robots.
+  const std::string& t = failing.text();
+  EXPECT_NE(t.find("\"failed\":[]"), std::string::npos);
+  const std::string last = t.substr(t.rfind("{\"type\":\"step\""));
+  const auto at = last.find("\"failed\":[");
+  ASSERT_NE(at, std::string::npos);
+  const std::string list = last.substr(at + 10, last.find(']', at) - at - 9);
+  EXPECT_EQ(std::count(list.begin(), list.end(), ','), 1) << list;  // two indices
+}
+
 // ---- the invariants over 1,000 noisy runs ----------------------------------------------
 
 // After every control step: a carried load has exactly its m porters, all with the platform
