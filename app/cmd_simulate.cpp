@@ -63,18 +63,23 @@ void printText(const sim::Scenario& scenario, const std::vector<sim::Evaluation>
   const std::size_t n = scenario.loads.size();
   for (const sim::Evaluation& e : runs) {
     out << "seed " << e.seed << ": F " << fixed(e.fitness) << "  normalised " << fixed(e.normalised) << "  lifted "
-        << e.lifted << "/" << n << "  delivered " << e.delivered << "/" << n << "  task " << fixed(e.task) << "\n";
+        << e.lifted << "/" << n << "  delivered " << e.delivered << "/" << n;
+    if (e.continuous) out << "  deliveries " << e.deliveries;
+    out << "  task " << fixed(e.task) << "\n";
     for (const sim::LoadResult& l : e.loads) {
       out << "  load " << l.id << " (" << l.porters << " porters): f1 " << fixed(l.f1) << "  f2 " << fixed(l.f2)
           << "  f3 " << fixed(l.f3) << "  task " << fixed(l.task) << "  " << (l.lifted ? "lifted" : "not lifted");
       if (l.delivered) out << ", delivered at " << fixed(l.delivered_at_s, 1) << " s";
+      if (e.continuous) out << ", deliveries " << l.deliveries;
       out << "\n";
     }
   }
   const sim::MeanEvaluation m = sim::mean(runs);
   out << "mean of " << runs.size() << " run" << (runs.size() == 1 ? "" : "s") << " (" << scenario.name
       << "): F " << fixed(m.fitness) << "  normalised " << fixed(m.normalised) << "  lifted " << fixed(m.lifted, 2)
-      << "  delivered " << fixed(m.delivered, 2) << "  task " << fixed(m.task) << "\n";
+      << "  delivered " << fixed(m.delivered, 2);
+  if (m.continuous) out << "  deliveries " << fixed(m.deliveries, 2);
+  out << "  task " << fixed(m.task) << "\n";
   std::cout << out.str();
 }
 

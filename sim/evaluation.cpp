@@ -22,6 +22,7 @@ std::uint64_t explorationSeed(std::uint64_t run_seed, std::size_t robot) {
 Evaluation fitnessOf(const World& world, std::uint64_t seed) {
   Evaluation e;
   e.seed = seed;
+  e.continuous = world.scenario().loads_return;
   const double tSim = std::max(world.scoredTime_s(), kControlPeriod_s);
   for (std::size_t k = 0; k < world.loadCount(); ++k) {
     const LoadState& l = world.load(k);
@@ -29,19 +30,21 @@ Evaluation fitnessOf(const World& world, std::uint64_t seed) {
     r.id = l.id;
     r.porters = l.geometry.porters;
     r.lifted = l.lifted;
-    r.delivered = l.status == LoadStatus::Delivered;
+    r.delivered = l.deliveries > 0;
+    r.deliveries = l.deliveries;
     r.delivered_at_s = r.delivered ? l.delivered_at_s : 0.0;
     r.t_life_s = r.delivered ? std::max(l.delivered_at_s, kControlPeriod_s) : tSim;
     double cover = 0;
     for (double c : l.cover_s) cover += c;
     r.t_cover_s = l.cover_s.empty() ? 0.0 : cover / static_cast<double>(l.cover_s.size());
     r.x_initial_m = l.x_initial_m;
-    r.x_final_m = l.position_m.x;
+    const bt::Vec2 last = r.delivered ? l.position_delivered_m : l.position_m;  // of the first life
+    r.x_final_m = last.x;
     r.f1 = (r.x_final_m - r.x_initial_m) / (r.t_life_s * kRobotSpeedMax_mps);
     r.f2 = r.lifted ? 0.0 : -1.0;
     r.f3 = r.t_cover_s / r.t_life_s;
     r.nest_gap_initial_m = nestGap_m(world.scenario(), l.position_initial_m);
-    r.nest_gap_final_m = nestGap_m(world.scenario(), l.position_m);
+    r.nest_gap_final_m = nestGap_m(world.scenario(), last);
     r.progress = r.nest_gap_initial_m > 0
                      ? std::clamp(1.0 - r.nest_gap_final_m / r.nest_gap_initial_m, 0.0, 1.0)
                      : 1.0;
@@ -50,6 +53,7 @@ Evaluation fitnessOf(const World& world, std::uint64_t seed) {
     e.fitness += r.f1 + r.f2 + r.f3;
     e.lifted += r.lifted ? 1 : 0;
     e.delivered += r.delivered ? 1 : 0;
+    e.deliveries += r.deliveries;
     e.loads.push_back(r);
   }
   const double n = static_cast<double>(e.loads.size());
@@ -123,6 +127,8 @@ MeanEvaluation mean(std::span<const Evaluation> runs) {
     m.normalised += e.normalised;
     m.lifted += e.lifted;
     m.delivered += e.delivered;
+    m.deliveries += e.deliveries;
+    m.continuous = m.continuous || e.continuous;
     m.task += e.task;
   }
   const double k = static_cast<double>(runs.size());
@@ -130,6 +136,7 @@ MeanEvaluation mean(std::span<const Evaluation> runs) {
   m.normalised /= k;
   m.lifted /= k;
   m.delivered /= k;
+  m.deliveries /= k;
   m.task /= k;
   return m;
 }
@@ -146,6 +153,7 @@ bt::Json toJsonValue(const Evaluation& e, int decimals, bool with_task) {
     load["f3"] = num(l.f3);
     load["lifted"] = l.lifted;
     load["delivered"] = l.delivered;
+    if (e.continuous) load["deliveries"] = l.deliveries;
     load["delivered_at"] = l.delivered ? num(l.delivered_at_s) : bt::Json(nullptr);
     load["t_cover"] = num(l.t_cover_s);
     load["x_initial"] = num(l.x_initial_m);
@@ -162,6 +170,7 @@ bt::Json toJsonValue(const Evaluation& e, int decimals, bool with_task) {
   run["normalised"] = num(e.normalised);
   run["lifted"] = e.lifted;
   run["delivered"] = e.delivered;
+  if (e.continuous) run["deliveries"] = e.deliveries;
   if (with_task) run["task"] = num(e.task);
   run["loads"] = std::move(loads);
   return run;
@@ -175,6 +184,7 @@ bt::Json toJsonValue(const MeanEvaluation& m) {
   out["normalised"] = bt::jsonNumber(m.normalised);
   out["lifted"] = bt::jsonNumber(m.lifted);
   out["delivered"] = bt::jsonNumber(m.delivered);
+  if (m.continuous) out["deliveries"] = bt::jsonNumber(m.deliveries);
   out["task"] = bt::jsonNumber(m.task);
   return out;
 }

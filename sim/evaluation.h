@@ -23,7 +23,8 @@ class World;
 /// several threads at once (evaluateMany): it must be thread-safe. A null tree votes nothing.
 using ControllerFactory = std::function<std::unique_ptr<bt::Tree>(std::size_t robot, std::uint64_t seed)>;
 
-/// One load's outcome (SPEC §10).
+/// One load's outcome (SPEC §10). In the continuous task (Scenario::loads_return) everything
+/// but `deliveries` is of the load's first life, up to its first delivery (docs/simulator.md).
 struct LoadResult {
   int id = 0;
   int porters = 0;
@@ -32,7 +33,8 @@ struct LoadResult {
   double f3 = 0;  ///< t_cover / t_life
   bool lifted = false;
   bool delivered = false;
-  double delivered_at_s = 0;  ///< controller time of the delivery (valid when delivered)
+  int deliveries = 0;         ///< times delivered (more than once only in the continuous task)
+  double delivered_at_s = 0;  ///< controller time of the (first) delivery (valid when delivered)
   double t_life_s = 0;        ///< delivered_at_s, else t_sim
   double t_cover_s = 0;       ///< mean over the lifting points of the time a robot was under it
   double x_initial_m = 0, x_final_m = 0;
@@ -49,6 +51,8 @@ struct Evaluation {
   double normalised = 0;  ///< (F + n) / (3n), in [0, 1]
   int lifted = 0;         ///< loads ever lifted
   int delivered = 0;      ///< loads delivered
+  int deliveries = 0;     ///< deliveries of all loads (the continuous task: unbounded)
+  bool continuous = false;  ///< the scenario's continuous task: output shows the deliveries
   double task = 0;        ///< the task objective: the mean of the loads' task scores, in [0, 1]
   std::vector<LoadResult> loads;  ///< in id order
 };
@@ -65,7 +69,7 @@ std::uint64_t explorationSeed(std::uint64_t run_seed, std::size_t robot);
 
 /// One run (SPEC §11): robots placed from `seed`, t_explore with `explore`'s trees (not
 /// scored), then t_sim with `controller`'s trees; it ends early once every load is
-/// delivered. Re-entrant: no global state, safe to call from many threads at once.
+/// delivered (never in the continuous task). Re-entrant: no global state, safe to call from many threads at once.
 /// `trace` (optional) gets every control step; `times` (optional) accumulates stage timing.
 Evaluation evaluate(const Scenario& scenario, const ControllerFactory& explore, const ControllerFactory& controller,
                     std::uint64_t seed, TraceSink* trace = nullptr, StageTimes* times = nullptr);
@@ -79,9 +83,11 @@ std::vector<Evaluation> evaluateMany(const Scenario& scenario, const ControllerF
                                      const ControllerFactory& controller, std::span<const std::uint64_t> seeds,
                                      unsigned threads = 1, const Progress& progress = {});
 
-/// The mean of several runs: fitness, normalised, lifted, delivered and task averaged.
+/// The mean of several runs: fitness, normalised, lifted, delivered, deliveries and task
+/// averaged; continuous if any run is.
 struct MeanEvaluation {
-  double fitness = 0, normalised = 0, lifted = 0, delivered = 0, task = 0;
+  double fitness = 0, normalised = 0, lifted = 0, delivered = 0, deliveries = 0, task = 0;
+  bool continuous = false;
 };
 MeanEvaluation mean(std::span<const Evaluation> runs);
 
@@ -91,12 +97,13 @@ MeanEvaluation mean(std::span<const Evaluation> runs);
 /// `decimals` < 0 writes the shortest exact form of every number, else rounds (bt/json.h).
 /// `with_task` adds the task objective: "task" after "delivered", and "progress" and "task" at
 /// the end of each load (`simulate --json` has them; the trace summary leaves them out).
+/// A continuous run adds "deliveries" after "delivered", in the run and in each load.
 nlohmann::ordered_json toJsonValue(const Evaluation& evaluation, int decimals = -1, bool with_task = false);
 /// toJsonValue() as one line of text.
 std::string toJson(const Evaluation& evaluation, int decimals = -1);
 
 /// The mean as a JSON object {"fitness":..,"normalised":..,"lifted":..,"delivered":..,"task":..},
-/// numbers exact.
+/// numbers exact; "deliveries" after "delivered" when continuous.
 nlohmann::ordered_json toJsonValue(const MeanEvaluation& mean);
 
 }  // namespace swarmbt::sim

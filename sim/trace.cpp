@@ -51,6 +51,7 @@ void JsonLinesTrace::begin(const World& world, std::uint64_t seed) {
   h["control_period"] = num(kControlPeriod_s);
   h["t_explore"] = num(s.t_explore_s);
   h["t_sim"] = num(s.t_sim_s);
+  if (s.loads_return) h["continuous"] = true;  // the continuous task: step lines count deliveries
   text_ = bt::jsonText(h) + "\n";
 }
 
@@ -63,9 +64,12 @@ void JsonLinesTrace::step(const World& world) {
                       num(r.vvote.angle())});
   }
   Json loads = Json::array();
+  const bool continuous = world.scenario().loads_return;
   for (std::size_t k = 0; k < world.loadCount(); ++k) {
     const LoadState& l = world.load(k);
-    loads.push_back({num(l.position_m.x), num(l.position_m.y), num(l.angle_rad), static_cast<int>(l.status)});
+    Json load = {num(l.position_m.x), num(l.position_m.y), num(l.angle_rad), static_cast<int>(l.status)};
+    if (continuous) load.push_back(l.deliveries);
+    loads.push_back(std::move(load));
   }
   Json line;
   line["type"] = "step";

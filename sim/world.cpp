@@ -329,11 +329,7 @@ void World::lower(std::size_t k) {
   }
   l.state.porters.clear();
   if (atNest) {
-    world_->DestroyBody(l.body);
-    l.body = nullptr;
-    l.state.status = LoadStatus::Delivered;
-    // Delivered in this step: at its end.
-    l.state.delivered_at_s = scoring_ ? static_cast<double>(steps_ + 1 - scoreStart_) / kControlRate_hz : 0.0;
+    deliver(k);  // world_respawn.cpp
   } else {
     l.body->SetType(b2_staticBody);  // at rest where it was put down
     l.state.status = LoadStatus::Resting;
@@ -377,6 +373,10 @@ void World::beginScoring() {
     std::fill(l.state.cover_s.begin(), l.state.cover_s.end(), 0.0);
     std::fill(l.coverSteps.begin(), l.coverSteps.end(), 0);
     l.state.lifted = l.state.status == LoadStatus::Carried;
+    if (l.state.status != LoadStatus::Delivered) {  // a load in the arena starts its first life now
+      l.state.deliveries = 0;
+      l.state.delivered_at_s = -1;
+    }
   }
 }
 

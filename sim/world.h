@@ -46,7 +46,8 @@ struct RobotState {
 
 enum class LoadStatus { Resting = 0, Carried = 1, Delivered = 2 };
 
-/// One load's state and its record for the fitness (SPEC §10).
+/// One load's state and its record for the fitness (SPEC §10). In the continuous task the
+/// record is of the load's first life, up to its first delivery (docs/simulator.md).
 struct LoadState {
   int id = 0;  ///< 1..k
   LoadGeometry geometry;
@@ -55,7 +56,9 @@ struct LoadState {
   LoadStatus status = LoadStatus::Resting;
   std::vector<int> porters;        ///< robots carrying it
   bool lifted = false;             ///< ever lifted (since the scoring started)
-  double delivered_at_s = -1;      ///< controller time of the delivery, or −1
+  double delivered_at_s = -1;      ///< controller time of the (first) delivery, or −1
+  int deliveries = 0;              ///< times delivered (more than once only in the continuous task)
+  bt::Vec2 position_delivered_m;   ///< centre at the first delivery (X_final of the fitness)
   double x_initial_m = 0;          ///< X at the start of the scoring
   bt::Vec2 position_initial_m;     ///< centre at the start of the scoring
   std::vector<double> cover_s;     ///< per lifting point: time with a robot under it (scored time)
@@ -105,7 +108,8 @@ class World {
   double time_s() const { return static_cast<double>(steps_) / kControlRate_hz; }
   /// Control steps done.
   long steps() const { return steps_; }
-  /// Whether every load has been delivered (nothing can change any more).
+  /// Whether every load has been delivered (nothing can change any more). Never in the
+  /// continuous task (Scenario::loads_return), where a delivered load is back at its start.
   bool allDelivered() const;
 
   const Scenario& scenario() const { return scenario_; }
@@ -156,6 +160,8 @@ class World {
   void agreeByFlooding(const std::vector<unsigned char>& flooded);
   void lift(std::size_t load);
   void lower(std::size_t load);
+  void deliver(std::size_t load);  // counted; removed, or back at its start (world_respawn.cpp)
+  void respawn(std::size_t load);  // the continuous task: resting at its start pose, no porters
   void buildSpatialIndex();  // the grids' cells; nest markers filed (world_sensing.cpp)
   void indexLoads();         // loadGrid_ from the loads' current poses
 

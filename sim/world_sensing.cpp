@@ -153,7 +153,7 @@ void World::sense() {
   }
 
   // Coverage of the lifting points (SPEC §10): a robot's camera sees the marker, or the load
-  // is carried.
+  // is carried; until the load's first delivery (the continuous task: of its first life).
   if (scoring_) {
     std::vector<std::size_t> first(loads_.size() + 1, 0);  // load k's points: first[k] ..
     for (std::size_t k = 0; k < loads_.size(); ++k) first[k + 1] = first[k] + loads_[k].state.cover_s.size();
@@ -163,7 +163,7 @@ void World::sense() {
         seen[first[static_cast<std::size_t>(r.percept.seen_load)] + static_cast<std::size_t>(r.percept.lifting_point)] = 1;
     for (std::size_t k = 0; k < loads_.size(); ++k) {
       Load& l = loads_[k];
-      if (l.state.status == LoadStatus::Delivered) continue;
+      if (l.state.deliveries > 0) continue;
       for (std::size_t q = 0; q < l.state.cover_s.size(); ++q)
         if (l.state.status == LoadStatus::Carried || seen[first[k] + q] != 0)
           l.state.cover_s[q] = static_cast<double>(++l.coverSteps[q]) / kControlRate_hz;
