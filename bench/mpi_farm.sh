@@ -26,8 +26,11 @@ measure() {
     --evals 4 --seed 11 --threads "$threads" --out "$out" 2> "$out.err" > /dev/null; } 2>&1 )
   sims=$(grep -o 'sims [0-9]*' "$out.err" | tail -1 | cut -d' ' -f2)
   kib=$( (grep -o '[0-9.]* KiB of messages' "$out.err" || true) | awk '{s += $1; n++} END {if (n) printf "%.1f", s / n; else print "-"}')
-  echo "$times" | awk -v l="$label" -v s="$sims" -v k="$kib" \
-    '{printf "%-28s %5d simulations %7.2f s %7.1f simulations/s %8.2f ms CPU/simulation  %s KiB/generation\n", l, s, $1, s / $1, 1000 * ($2 + $3) / s, k}'
+  # Steady rate: simulations after generation 0 over the wall time after it (generations.csv's
+  # cumulative evaluations and seconds), so the ranks' start-up does not count.
+  steady=$(awk -F, 'NR == 2 {e0 = $9; s0 = $10} NR > 2 {e = $9; s = $10} END {if (s > s0) printf "%.1f", (e - e0) / (s - s0); else print "-"}' "$out/generations.csv")
+  echo "$times" | awk -v l="$label" -v s="$sims" -v k="$kib" -v r="$steady" \
+    '{printf "%-28s %5d simulations %7.2f s %7.1f simulations/s (after generation 0: %s) %8.2f ms CPU/simulation  %s KiB/generation\n", l, s, $1, s / $1, r, 1000 * ($2 + $3) / s, k}'
 }
 
 measure "1 process, 1 thread" 1

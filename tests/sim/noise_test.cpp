@@ -257,8 +257,11 @@ TEST(SafeNegotiation, AllPortersThatActSumTheSameVotesInTheSameOrder) {
       }
     }
     EXPECT_GT(moving, 0);
-    if (loss < 1e-10) EXPECT_EQ(holding, 0);  // every message arrives: the group always moves
-    if (loss > 0.1) EXPECT_GT(holding, 0);
+    if (loss < 1e-10) {
+      EXPECT_EQ(holding, 0);  // every message arrives: the group always moves
+    } else {
+      EXPECT_GT(holding, 0);
+    }
     EXPECT_EQ(world.load(0).porters.size(), 3u);
   }
 }
