@@ -1,6 +1,7 @@
-# Views of a run: the trace reader, the replay page, still frames and fitness plots.
+# Views of a run: the trace reader, the replay page, still frames, fitness and robustness plots.
 # Depends on swarmbt_bt and the standard library only.
-add_library(swarmbt_viz fitness_plot.cpp png_export.cpp replay.cpp scene_svg.cpp svg_text.cpp trace.cpp
+add_library(swarmbt_viz fitness_plot.cpp plot_ticks.cpp png_export.cpp replay.cpp robustness_plot.cpp scene_svg.cpp
+            svg_text.cpp trace.cpp
             ${CMAKE_CURRENT_BINARY_DIR}/replay_template_embedded.cpp)
 target_link_libraries(swarmbt_viz PUBLIC swarmbt_bt)
 

@@ -8,6 +8,7 @@
 
 #include "bt/file_io.h"
 #include "bt/number_reader.h"
+#include "viz/plot_ticks.h"
 #include "viz/svg_text.h"
 
 namespace swarmbt::viz {
@@ -41,24 +42,6 @@ bool parseDouble(std::string_view s, double& out) {
   const auto v = bt::readReal(s);
   if (v) out = *v;
   return v.has_value();
-}
-
-/// A round tick spacing for about `target` intervals over `span`: 1, 2 or 5 times 10^k, the
-/// one nearest to span / target (on a log scale).
-double niceStep(double span, double target) {
-  if (!(span > 0)) return 1.0;
-  const double raw = span / target;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  const double norm = raw / magnitude;
-  const double factor = norm < 1.5 ? 1.0 : norm < 3.0 ? 2.0 : norm < 7.0 ? 5.0 : 10.0;
-  return factor * magnitude;
-}
-
-/// Decimals needed to print multiples of `step` exactly (0 for whole numbers).
-int decimalsFor(double step) {
-  int d = 0;
-  while (d < 8 && std::fabs(step * std::pow(10.0, d) - std::round(step * std::pow(10.0, d))) > 1e-6) ++d;
-  return d;
 }
 
 std::string px(double v) { return formatNumber(v, 2); }
