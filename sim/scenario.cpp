@@ -50,7 +50,6 @@ struct Origins {
   std::vector<std::string> loadNotes;  // per load: "load 17 (row 2, column 3): " for a generated one
 };
 
-constexpr double kPlacementGap_m = 0.02;  // robots start at least 2R + gap apart
 constexpr double kAreaPerRobot_m2 = 0.15;  // the start region needs this much per robot
 constexpr int kMaxRobots = 10000;
 constexpr std::size_t kMaxLoads = 4096;
