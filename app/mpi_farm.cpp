@@ -29,12 +29,20 @@ namespace {
 
 // Messages between rank 0 and a worker, all point to point (a collective would let one hung
 // rank block rank 0): rank 0 sends kJob (a go flag, 1 or 0 for stop, then the job); the
-// worker sends kResults (its threads, then the results it has: task index, fitness,
-// normalised, delivered; none in its first message of a job) and rank 0 answers kTasks (task
-// indices, at most the worker's threads; none: the job is done for it).
+// worker sends kResults messages, each a head {tasks asked for, results carried, kind} and
+// the results (task index, size, bytes). Rank 0 answers every message that asks for tasks
+// with kTasks (task indices, at most as many as asked for) and none that only carries results.
+// The worker asks for its next tasks before it runs its current ones (kPrefetch), so that it
+// never waits for rank 0 between tasks. Rank 0 answers a prefetch only while more tasks are
+// left than all ranks have threads, so that the last tasks of a job go to whoever is free;
+// an empty answer to a prefetch means "not now", and the worker asks again (kRequest) when
+// its tasks are done. An empty answer to a kRequest means the job is done for it.
 constexpr int kResults = 1;
 constexpr int kTasks = 2;
 constexpr int kJob = 3;
+constexpr std::int64_t kRequest = 0;
+constexpr std::int64_t kPrefetch = 1;
+constexpr std::size_t kHeadBytes = 3 * sizeof(std::int64_t);
 
 using Clock = std::chrono::steady_clock;
 
@@ -169,6 +177,10 @@ std::vector<std::string> MpiJobs::run(const std::vector<char>& payload, std::siz
     if (next >= tasks) return std::nullopt;
     return next++;
   };
+  auto tasksLeft = [&] {
+    std::lock_guard lock(queue);
+    return tasks - next;
+  };
   std::atomic<bool> abandon{false};
   std::exception_ptr failure;
   std::vector<std::thread> locals;
@@ -194,7 +206,9 @@ std::vector<std::string> MpiJobs::run(const std::vector<char>& payload, std::siz
   // Serve the other ranks until each has been told that the job is done.
   const std::size_t ranks = static_cast<std::size_t>(mpi_.size());
   std::vector<int> holding(ranks, 0);
-  std::vector<bool> released(ranks, false);
+  std::vector<bool> done(ranks, false);  // told that the job is done for it
+  std::vector<bool> released(ranks, false);  // and holds no task: nothing more comes from it
+  std::vector<std::int64_t> workerThreads(ranks, 1);
   std::vector<Clock::time_point> heard(ranks, Clock::now());
   std::size_t left = ranks - 1;
   std::vector<char> message;
@@ -228,8 +242,8 @@ std::vector<std::string> MpiJobs::run(const std::vector<char>& payload, std::siz
     const std::size_t w = static_cast<std::size_t>(status.MPI_SOURCE);
     heard[w] = Clock::now();
     last_.bytes += static_cast<std::uint64_t>(count);
-    // threads, results; then per result: task, size, bytes.
-    std::int64_t head[2];
+    // asked, results, kind; then per result: task, size, bytes.
+    std::int64_t head[3];
     std::memcpy(head, message.data(), sizeof head);
     std::size_t at = sizeof head;
     for (std::int64_t r = 0; r < head[1]; ++r) {
@@ -241,14 +255,21 @@ std::vector<std::string> MpiJobs::run(const std::vector<char>& payload, std::siz
     }
     holding[w] -= static_cast<int>(head[1]);
     last_.remote += static_cast<std::uint64_t>(head[1]);
-    std::vector<std::int64_t> give;
-    if (!abandon)
-      for (std::int64_t k = 0; k < head[0]; ++k)
-        if (const auto t = take()) give.push_back(static_cast<std::int64_t>(*t));
-    holding[w] += static_cast<int>(give.size());
-    MPI_Send(give.data(), static_cast<int>(give.size()), MPI_INT64_T, status.MPI_SOURCE, kTasks, MPI_COMM_WORLD);
-    last_.bytes += give.size() * sizeof(std::int64_t);
-    if (give.empty()) {
+    if (head[0] > 0) {
+      workerThreads[w] = head[0];
+      std::int64_t threadsInAll = threads_;
+      for (std::size_t r = 1; r < ranks; ++r) threadsInAll += workerThreads[r];
+      const bool prefetch = head[2] == kPrefetch;
+      std::vector<std::int64_t> give;
+      if (!abandon && (!prefetch || tasksLeft() > static_cast<std::size_t>(threadsInAll)))
+        for (std::int64_t k = 0; k < head[0]; ++k)
+          if (const auto t = take()) give.push_back(static_cast<std::int64_t>(*t));
+      holding[w] += static_cast<int>(give.size());
+      MPI_Send(give.data(), static_cast<int>(give.size()), MPI_INT64_T, status.MPI_SOURCE, kTasks, MPI_COMM_WORLD);
+      last_.bytes += give.size() * sizeof(std::int64_t);
+      if (give.empty() && !prefetch) done[w] = true;
+    }
+    if (done[w] && holding[w] == 0 && !released[w]) {
       released[w] = true;
       --left;
     }
@@ -281,17 +302,16 @@ void serveJobs(const MpiSession&, int threads, const std::function<TaskFunction(
     std::memcpy(&go, bytes.data(), sizeof go);
     if (go == 0) return;
     const TaskFunction task = prepare(std::vector<char>(bytes.begin() + sizeof go, bytes.end()));
-    std::vector<char> message(2 * sizeof(std::int64_t));
-    auto setHead = [&](std::int64_t results) {
-      const std::int64_t head[2] = {threads, results};
-      std::memcpy(message.data(), head, sizeof head);
+    auto ask = [&](std::int64_t kind) {
+      const std::int64_t head[3] = {threads, 0, kind};
+      MPI_Send(head, static_cast<int>(sizeof head), MPI_CHAR, 0, kResults, MPI_COMM_WORLD);
     };
-    setHead(0);
-    std::vector<std::int64_t> tasks;
-    for (;;) {
-      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kResults, MPI_COMM_WORLD);
-      receiveFromRoot(kTasks, MPI_INT64_T, tasks);
-      if (tasks.empty()) break;
+    std::vector<char> message;
+    std::vector<std::int64_t> tasks, next;
+    ask(kRequest);
+    receiveFromRoot(kTasks, MPI_INT64_T, tasks);
+    while (!tasks.empty()) {
+      ask(kPrefetch);  // the next tasks come while these run
       std::vector<std::string> done(tasks.size());
       auto runOne = [&](std::size_t k) {
         try {
@@ -304,14 +324,21 @@ void serveJobs(const MpiSession&, int threads, const std::function<TaskFunction(
       for (std::size_t k = 1; k < tasks.size(); ++k) pool.emplace_back(runOne, k);
       runOne(0);
       for (auto& t : pool) t.join();
-      message.resize(2 * sizeof(std::int64_t));
-      setHead(static_cast<std::int64_t>(tasks.size()));
+      const std::int64_t head[3] = {0, static_cast<std::int64_t>(tasks.size()), kRequest};  // results only
+      message.assign(reinterpret_cast<const char*>(head), reinterpret_cast<const char*>(head) + kHeadBytes);
       for (std::size_t k = 0; k < tasks.size(); ++k) {
         const std::int64_t entry[2] = {tasks[k], static_cast<std::int64_t>(done[k].size())};
         const char* e = reinterpret_cast<const char*>(entry);
         message.insert(message.end(), e, e + sizeof entry);
         message.insert(message.end(), done[k].begin(), done[k].end());
       }
+      MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kResults, MPI_COMM_WORLD);
+      receiveFromRoot(kTasks, MPI_INT64_T, next);  // the answer to the prefetch
+      if (next.empty()) {  // "not now": ask again, now that this rank is free
+        ask(kRequest);
+        receiveFromRoot(kTasks, MPI_INT64_T, next);
+      }
+      tasks.swap(next);
     }
   }
 }

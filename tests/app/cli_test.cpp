@@ -14,36 +14,16 @@
 #include <string>
 #include <vector>
 
+#include "tests/app/command_fixture.h"
+
 namespace swarmbt {
 namespace {
 
+using test_support::Lines;
+using test_support::lines;
+using test_support::Result;
+using test_support::slurp;
 namespace fs = std::filesystem;
-using Lines = std::vector<std::string>;
-
-struct Result {
-  int status = -1;  // exit status; -1 if the program did not exit normally
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-Lines lines(const std::string& text) {
-  Lines out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 /// The vector field `name` of a tick line, [r, θ].
 std::pair<double, double> vectorField(const std::string& line, const std::string& name) {
@@ -54,34 +34,9 @@ std::pair<double, double> vectorField(const std::string& line, const std::string
   return {std::stod(line.substr(start, comma - start)), std::stod(line.substr(comma + 1))};
 }
 
-class CliTest : public ::testing::Test {
+class CliTest : public test_support::CommandTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("swarmbt-cli-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "run");  // captured output, apart from the files under test
-    fs::create_directories(work());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// Runs `swarmbt ARGS...` in the work directory.
-  Result run(const std::vector<std::string>& args) {
-    std::string command = "cd " + quote(work().string()) + " && " + quote(SWARMBT_EXE);
-    for (const auto& a : args) command += " " + quote(a);
-    command += " >" + quote((dir_ / "run/out").string()) + " 2>" + quote((dir_ / "run/err").string());
-    const int raw = std::system(command.c_str());
-    Result r;
-    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(dir_ / "run/out");
-    r.err = slurp(dir_ / "run/err");
-    return r;
-  }
-
-  /// Writes a file in the work directory.
-  void write(const std::string& name, const std::string& text) {
-    std::ofstream(work() / name, std::ios::binary) << text;
-  }
+  CliTest() : CommandTest("cli") {}
   std::string read(const std::string& name) { return slurp(work() / name); }
   /// Copies a fixture of tests/data/xml into the work directory.
   void copyFixture(const std::string& name) {
@@ -95,10 +50,6 @@ class CliTest : public ::testing::Test {
     std::sort(names.begin(), names.end());
     return names;
   }
-  fs::path work() const { return dir_ / "work"; }
-
- private:
-  fs::path dir_;
 };
 
 const char* kExploration = R"(<BehaviorTree ID="MainTree">

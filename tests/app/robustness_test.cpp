@@ -13,64 +13,23 @@
 #include <vector>
 
 #include "bt/json.h"
+#include "tests/app/command_fixture.h"
 
 namespace swarmbt {
 namespace {
 
+using test_support::lines;
+using test_support::Result;
+using test_support::slurp;
 namespace fs = std::filesystem;
 
 const std::string kSource = SWARMBT_SOURCE_DIR;
 const std::string kTransport = kSource + "/examples/controllers/transport.xml";
 const std::string kExploration = kSource + "/examples/trees/exploration.xml";
 
-struct Result {
-  int status = -1;  // exit status; -1 if the program did not exit normally
-  std::string out, err;
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
-
-class RobustnessCommand : public ::testing::Test {
+class RobustnessCommand : public test_support::CommandTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("swarmbt-robustness-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_ / "run");
-    fs::create_directories(work());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  /// Runs `swarmbt ARGS...` in the work directory.
-  Result run(const std::vector<std::string>& args) {
-    std::string command = "cd " + quote(work().string()) + " && " + quote(SWARMBT_EXE);
-    for (const auto& a : args) command += " " + quote(a);
-    command += " >" + quote((dir_ / "run/out").string()) + " 2>" + quote((dir_ / "run/err").string());
-    const int raw = std::system(command.c_str());
-    Result r;
-    r.status = (raw != -1 && WIFEXITED(raw)) ? WEXITSTATUS(raw) : -1;
-    r.out = slurp(dir_ / "run/out");
-    r.err = slurp(dir_ / "run/err");
-    return r;
-  }
+  RobustnessCommand() : CommandTest("robustness") {}
   /// `robustness ARGS...`, expected to fail with exactly `error` on stderr and nothing on stdout.
   void expectError(std::vector<std::string> args, const std::string& error) {
     args.insert(args.begin(), "robustness");
@@ -79,11 +38,6 @@ class RobustnessCommand : public ::testing::Test {
     EXPECT_EQ(r.err, error) << ::testing::PrintToString(args);
     EXPECT_EQ(r.out, "") << ::testing::PrintToString(args);
   }
-  void write(const std::string& name, const std::string& text) { std::ofstream(work() / name, std::ios::binary) << text; }
-  fs::path work() const { return dir_ / "work"; }
-
- private:
-  fs::path dir_;
 };
 
 bt::Json parse(const std::string& text) {
