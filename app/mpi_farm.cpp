@@ -213,7 +213,8 @@ std::vector<std::string> MpiJobs::run(const std::vector<char>& payload, std::siz
   std::size_t left = ranks - 1;
   std::vector<char> message;
   // Rank 0's threads simulate meanwhile: poll less often the longer nothing comes (20 µs up to
-  // 250 µs: little CPU taken from them, and a waiting worker waits at most that long).
+  // 2 ms: little CPU taken from them; a worker has its next tasks while it waits for an answer,
+  // so it does not wait for the answer but for its own simulations).
   auto pause = std::chrono::microseconds(20);
   while (left > 0) {
     int flag = 0;
@@ -231,7 +232,7 @@ std::vector<std::string> MpiJobs::run(const std::vector<char>& payload, std::siz
                                    std::to_string(holding[w]) + " simulations)");
         }
       std::this_thread::sleep_for(pause);
-      pause = std::min(2 * pause, std::chrono::microseconds(250));
+      pause = std::min(2 * pause, std::chrono::microseconds(2000));
       continue;
     }
     pause = std::chrono::microseconds(20);
