@@ -1,17 +1,14 @@
 #include "app/robustness_values.h"
 
 #include "bt/number_reader.h"
+#include "bt/trim.h"
 #include "sim/number_format.h"
 
 namespace swarmbt::app {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
+using bt::trim;
 
 std::optional<double> number(std::string_view text, const std::string& where, std::string& error) {
   const auto v = bt::readReal(text);

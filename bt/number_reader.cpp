@@ -3,15 +3,10 @@
 #include <charconv>
 #include <cmath>
 
+#include "bt/trim.h"
+
 namespace swarmbt::bt {
 namespace {
-
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
 
 bool digit(char c) { return c >= '0' && c <= '9'; }
 

@@ -8,6 +8,7 @@
 
 #include "bt/file_io.h"
 #include "bt/number_reader.h"
+#include "bt/trim.h"
 #include "viz/plot_ticks.h"
 #include "viz/svg_text.h"
 
@@ -15,16 +16,12 @@ namespace swarmbt::viz {
 
 namespace {
 
+using bt::trim;
+
 /// One colour per run (Tableau 10), repeating after ten runs.
 constexpr std::array<std::string_view, 10> kRunPalette = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                                                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 constexpr double kLegendWidthPx = 200.0;
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
 
 std::vector<std::string_view> splitFields(std::string_view line) {
   std::vector<std::string_view> fields;

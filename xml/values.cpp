@@ -5,16 +5,12 @@
 #include <cstdio>
 
 #include "bt/number_reader.h"
+#include "bt/trim.h"
 
 namespace swarmbt::xml {
 namespace {
 
-std::string_view trim(std::string_view s) {
-  const auto first = s.find_first_not_of(" \t\r\n");
-  if (first == std::string_view::npos) return {};
-  const auto last = s.find_last_not_of(" \t\r\n");
-  return s.substr(first, last - first + 1);
-}
+using bt::trim;
 
 /// Numbers follow the one rule of every input (bt/number_reader.h).
 std::optional<double> parseNumber(std::string_view s) { return bt::readReal(s); }
