@@ -247,7 +247,9 @@ void BM_Swarm1024Evaluation(benchmark::State& state) {
   double simulated = 0, evaluations = 0;
   for (auto _ : state) {
     sim::StageTimes t;
-    const sim::Evaluation e = sim::evaluate(*scenario, explore, controller, 1, nullptr, &t);
+    sim::Scenario s = *scenario;
+    s.direct_free_robots = state.range(0) != 0;
+    const sim::Evaluation e = sim::evaluate(s, explore, controller, 1, nullptr, &t);
     benchmark::DoNotOptimize(e.fitness);
     times += t;
     simulated += static_cast<double>(t.steps) * 0.1;
@@ -255,6 +257,6 @@ void BM_Swarm1024Evaluation(benchmark::State& state) {
   }
   report(state, times, simulated, evaluations);
 }
-BENCHMARK(BM_Swarm1024Evaluation)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Swarm1024Evaluation)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

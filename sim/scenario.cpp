@@ -502,6 +502,15 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
         s.flood_all_loads = true;
       else if (std::string(flooding) != "large")
         rd.error(e, path, "flooding must be \"large\" or \"all\", got \"" + std::string(flooding) + "\"");
+    } else if (tag == "Physics") {
+      rd.onlyAttributes(e, path, {"free"});
+      const char* free = e->Attribute("free");
+      if (!free)
+        rd.error(e, path, "missing attribute free");
+      else if (std::string(free) == "direct")
+        s.direct_free_robots = true;
+      else if (std::string(free) != "box2d")
+        rd.error(e, path, "free must be \"box2d\" or \"direct\", got \"" + bt::quoted(free) + "\"");
     } else if (tag == "Noise" || tag == "Failures" || tag == "Task") {  // sim/noise_model.cpp
       if (tag == "Failures") at.failures = e->GetLineNum();
       bt::Diagnostics found;
@@ -529,7 +538,8 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
     } else {
       rd.error(e, path,
                "unknown element <" + tag +
-                   "> (expected <Arena>, <Nest>, <Robots>, <Times>, <Agreement>, <Noise>, <Failures>, <Task>, <Load>, "
+                   "> (expected <Arena>, <Nest>, <Robots>, <Times>, <Agreement>, <Physics>, <Noise>, <Failures>, <Task>, "
+                   "<Load>, "
                    "<LoadGrid> or <LoadScatter>)");
     }
   }
@@ -562,6 +572,7 @@ std::string writeScenarioText(const Scenario& s) {
        n(s.start.xmax_m) + "\" ymin=\"" + n(s.start.ymin_m) + "\" ymax=\"" + n(s.start.ymax_m) + "\"/>\n";
   t += "  <Times explore=\"" + n(s.t_explore_s) + "\" control=\"" + n(s.t_sim_s) + "\"/>\n";
   if (s.flood_all_loads) t += "  <Agreement flooding=\"all\"/>\n";
+  if (s.direct_free_robots) t += "  <Physics free=\"direct\"/>\n";
   t += noiseScenarioText(s);
   for (const LoadSpec& l : s.loads)
     t += "  <Load porters=\"" + std::to_string(l.porters) + "\" x=\"" + n(l.x_m) + "\" y=\"" + n(l.y_m) +

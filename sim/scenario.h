@@ -48,6 +48,10 @@ struct Scenario {
   /// The continuous task (`<Task continuous="true"/>`): a delivered load reappears at its start
   /// pose, so deliveries per run are unbounded (docs/simulator.md, "The continuous task").
   bool loads_return = false;
+  /// Free flight (`<Physics free="direct"/>`, docs/simulator.md "Free robots"): robots that
+  /// carry nothing and are clear of everything are moved by the simulator with Box2D's
+  /// arithmetic instead of one Box2D island each. false: every robot is stepped by Box2D.
+  bool direct_free_robots = false;
 
   /// Whether the porters of an m-porter load agree by flooding (else by SPEC §8 directly).
   bool floods(int porters) const { return flood_all_loads || porters >= kFloodedPorters; }

@@ -111,6 +111,7 @@ void World::build(const std::vector<RobotPlacement>& placements) {
   near_.clear(n);
   heard_.clear(n);
   agreement_ = FloodedAgreement(n);
+  freeFlight_ = scenario_.direct_free_robots;
   buildSpatialIndex();
 
   // Loads: static while resting, dynamic while carried.
@@ -346,25 +347,34 @@ void World::lower(std::size_t k) {
 }
 
 void World::physics() {
+  if (freeFlight_) {
+    physicsWithFreeFlight();  // world_free_flight.cpp
+    return;
+  }
   for (int sub = 0; sub < kPhysicsStepsPerControl; ++sub) {
-    for (std::size_t i = 0; i < robots_.size(); ++i) {
-      Robot& r = robots_[i];
-      double mass = kRobotMass_kg;
-      if (r.state.carrying >= 0) {
-        const LoadGeometry& g = loads_[static_cast<std::size_t>(r.state.carrying)].state.geometry;
-        mass += g.mass_kg / g.porters;
-      }
-      const bt::Vec2 v = fromB2(r.body->GetLinearVelocity());
-      bt::Vec2 force = (mass / kForceTau_s) * (r.state.target_mps - v);
-      if (noisyMotors_) force = force + forceNoise(i);
-      r.body->ApplyForceToCenter(toB2(force), true);
-    }
+    for (std::size_t i = 0; i < robots_.size(); ++i) robots_[i].body->ApplyForceToCenter(toB2(motorForce(i)), true);
     world_->Step(static_cast<float>(kPhysicsStep_s), kVelocityIterations, kPositionIterations);
   }
   ++steps_;
+  readPoses();
+}
+
+bt::Vec2 World::motorForce(std::size_t i) {
+  const Robot& r = robots_[i];
+  double mass = kRobotMass_kg;
+  if (r.state.carrying >= 0) {
+    const LoadGeometry& g = loads_[static_cast<std::size_t>(r.state.carrying)].state.geometry;
+    mass += g.mass_kg / g.porters;
+  }
+  const bt::Vec2 v = fromB2(bodyVelocity(r));
+  const bt::Vec2 force = (mass / kForceTau_s) * (r.state.target_mps - v);
+  return noisyMotors_ ? force + forceNoise(i) : force;
+}
+
+void World::readPoses() {
   for (Robot& r : robots_) {
     r.state.position_m = fromB2(r.body->GetPosition());
-    r.state.velocity_mps = fromB2(r.body->GetLinearVelocity());
+    r.state.velocity_mps = fromB2(bodyVelocity(r));
   }
   for (Load& l : loads_)
     if (l.state.status == LoadStatus::Carried) {

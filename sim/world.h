@@ -8,6 +8,7 @@
 #include "bt/tree.h"
 #include "bt/vec2.h"
 #include "sim/flooded_agreement.h"
+#include "sim/free_flight.h"
 #include "sim/load_geometry.h"
 #include "sim/message_channel.h"
 #include "sim/noise_draws.h"
@@ -134,6 +135,11 @@ class World {
   /// once the scoring has begun.
   long failureStep(std::size_t i) const { return failAt_.empty() ? -1 : failAt_[i]; }
 
+  /// Whether robot i was moved by free flight in the latest physics (never without it).
+  bool inFlight(std::size_t i) const { return robots_[i].inFlight; }
+  /// Free flight's counts (all 0 unless the scenario asks for it).
+  const FreeFlightCounts& freeFlightCounts() const { return flightCounts_; }
+
   /// Stage timing (off by default; it costs a few clock reads per step).
   void enableTiming(bool on) { timing_ = on; }
   const StageTimes& stageTimes() const { return times_; }
@@ -151,6 +157,8 @@ class World {
     int multiplicity = 0;                                   // m of the load seen
     int messageLoad = 0;                                    // l of the last broadcast message
     int point = -1;  // lifting point of the flooded agreement it votes for (kept while carrying)
+    bool inFlight = false;  // asleep in Box2D and moved by stepFreeBody (world_free_flight.cpp)
+    FreeBody flight;        // its centre and velocity while in flight
   };
   struct Load {
     LoadState state;
@@ -185,6 +193,13 @@ class World {
   bt::Vec2 noisyTarget(std::size_t i, bt::Vec2 target_mps);
   bt::Vec2 forceNoise(std::size_t i);
   void indexLoads();         // loadGrid_ from the loads' current poses
+  // Free flight (`<Physics free="direct"/>`, world_free_flight.cpp): physics() for it.
+  void physicsWithFreeFlight();
+  void chooseFreeRobots();
+  bool clearOfEverything(std::size_t i, double margin_m) const;
+  b2Vec2 bodyVelocity(const Robot& r) const;
+  bt::Vec2 motorForce(std::size_t i);  // F = m (v_target − v)/τ, plus motor noise
+  void readPoses();                    // the robots' and carried loads' poses after the physics
 
   Scenario scenario_;
   std::unique_ptr<b2World> world_;
@@ -209,6 +224,10 @@ class World {
   std::vector<long> failAt_;           // per robot: the step it fails at, or −1
   MessageChannel channel_;
   std::vector<Message> sent_;          // this step's messages (scratch)
+  bool freeFlight_ = false;          // Scenario::direct_free_robots
+  long sensedAt_ = -1;               // steps_ at the latest sense(): near_ is of the present poses
+  FreeFlightCounts flightCounts_;
+  std::vector<b2Vec2> flightForce_;  // per robot, this physics step (scratch)
   long steps_ = 0;        // control steps done (physics() counts them)
   long scoreStart_ = 0;   // steps_ when the scoring began
   bool scoring_ = false;

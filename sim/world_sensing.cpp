@@ -68,8 +68,8 @@ void World::sense() {
   for (Robot& r : robots_) {
     RobotState& s = r.state;
     s.position_m = {static_cast<double>(r.body->GetPosition().x), static_cast<double>(r.body->GetPosition().y)};
-    s.velocity_mps = {static_cast<double>(r.body->GetLinearVelocity().x),
-                      static_cast<double>(r.body->GetLinearVelocity().y)};
+    const b2Vec2 velocity = bodyVelocity(r);
+    s.velocity_mps = {static_cast<double>(velocity.x), static_cast<double>(velocity.y)};
     const bt::Vec2 v = s.velocity_mps;
     if (v.x * v.x + v.y * v.y >= kStillSpeed_mps * kStillSpeed_mps) {
       s.heading_rad = v.angle();
@@ -81,6 +81,7 @@ void World::sense() {
   for (std::size_t i = 0; i < n; ++i) positions_[i] = robots_[i].state.position_m;
   robotGrid_.buildPoints(positions_);
   near_.build(positions_, kCameraRange_m, robotGrid_);
+  sensedAt_ = steps_;
   indexLoads();
 
   for (std::size_t i = 0; i < n; ++i) {

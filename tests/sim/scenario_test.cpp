@@ -29,6 +29,7 @@ void expectSame(const Scenario& a, const Scenario& b) {
   }
   EXPECT_EQ(a.robots, b.robots);
   EXPECT_EQ(a.flood_all_loads, b.flood_all_loads);
+  EXPECT_EQ(a.direct_free_robots, b.direct_free_robots);
   EXPECT_EQ(a.start.xmin_m, b.start.xmin_m);
   EXPECT_EQ(a.start.xmax_m, b.start.xmax_m);
   EXPECT_EQ(a.start.ymin_m, b.start.ymin_m);
@@ -158,7 +159,7 @@ TEST(Scenario, ErrorsNameFileLineAndElement) {
             "unknown_parts.xml:1: /Scenario: unknown attribute seeds (expected name, seed)\n"
             "unknown_parts.xml:2: /Scenario/Arena: unknown attribute hieght (expected width, height)\n"
             "unknown_parts.xml:3: /Scenario/Robot: unknown element <Robot> (expected <Arena>, <Nest>, <Robots>, "
-            "<Times>, <Agreement>, <Noise>, <Failures>, <Task>, <Load>, <LoadGrid> or <LoadScatter>)\n");
+            "<Times>, <Agreement>, <Physics>, <Noise>, <Failures>, <Task>, <Load>, <LoadGrid> or <LoadScatter>)\n");
 }
 
 TEST(Scenario, GeometryErrors) {
