@@ -15,16 +15,6 @@ void SpatialGrid::reset(const Region& region, double cell_m) {
   items_.clear();
 }
 
-int SpatialGrid::column(double x) const {
-  const double c = std::floor((x - x0_m_) * invCell_);
-  return c < 0 ? 0 : c >= columns_ ? columns_ - 1 : static_cast<int>(c);  // NaN: the last column
-}
-
-int SpatialGrid::row(double y) const {
-  const double r = std::floor((y - y0_m_) * invCell_);
-  return r < 0 ? 0 : r >= rows_ ? rows_ - 1 : static_cast<int>(r);
-}
-
 void SpatialGrid::fill(std::size_t count) {
   // Counting sort: offsets from the counts, then every item in ascending order into its cells.
   const std::size_t cells = start_.size() - 1;
@@ -82,26 +72,42 @@ void NeighbourLists::clear(std::size_t n) {
 }
 
 void NeighbourLists::build(std::span<const bt::Vec2> positions, double range_m, const SpatialGrid& grid) {
-  // Each pair once, from its smaller index i (d = p_j − p_i, j > i), in ascending i: robot j
-  // then receives its smaller neighbours in ascending order; only the larger ones, which
-  // come cell by cell, need sorting.
+  // Each pair once: the robots of a cell with the later ones of the same cell and with those
+  // of the cells east, north-west, north and north-east of it (cells are at least range_m
+  // wide, so no pair within range is farther apart than neighbouring cells).
   const double range2 = range_m * range_m;
   const std::size_t n = positions.size();
   count_.assign(n + 1, 0);
   std::size_t pairs = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const bt::Vec2 p = positions[i];
-    if (pairs_.size() < pairs + grid.countNear(p, range_m)) pairs_.resize(2 * (pairs + grid.countNear(p, range_m)));
-    // Without branches: whether a candidate is kept is not predictable.
-    grid.forEachNear(p, range_m, [&](std::uint32_t j) {
-      const bt::Vec2 d = positions[j] - p;
-      const std::uint32_t keep = static_cast<std::uint32_t>(j > i) & static_cast<std::uint32_t>(d.x * d.x + d.y * d.y <= range2);
-      pairs_[pairs] = {static_cast<std::uint32_t>(i), j};
-      pairs += keep;
-      count_[i] += keep;
-      count_[j] += keep;
-    });
-  }
+  const int columns = grid.columns(), rows = grid.rows();
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < columns; ++c) {
+      const std::span<const std::uint32_t> here = grid.cells(r, c, c);
+      if (here.empty()) continue;
+      const std::span<const std::uint32_t> east =
+          c + 1 < columns ? grid.cells(r, c + 1, c + 1) : std::span<const std::uint32_t>();
+      const std::span<const std::uint32_t> north =
+          r + 1 < rows ? grid.cells(r + 1, std::max(c - 1, 0), std::min(c + 1, columns - 1)) : std::span<const std::uint32_t>();
+      const std::size_t most = here.size() * (here.size() + east.size() + north.size());
+      if (pairs_.size() < pairs + most) pairs_.resize(2 * (pairs + most));
+      for (std::size_t k = 0; k < here.size(); ++k) {
+        const std::uint32_t i = here[k];
+        const bt::Vec2 p = positions[i];
+        // Without branches: whether a candidate is kept is not predictable. (p_j − p_i)² is
+        // the same number for either order of the pair.
+        const auto test = [&](std::uint32_t j) {
+          const bt::Vec2 d = positions[j] - p;
+          const std::uint32_t keep = static_cast<std::uint32_t>(d.x * d.x + d.y * d.y <= range2);
+          pairs_[pairs] = {i, j};
+          pairs += keep;
+          count_[i] += keep;
+          count_[j] += keep;
+        };
+        for (std::size_t m = k + 1; m < here.size(); ++m) test(here[m]);
+        for (const std::uint32_t j : east) test(j);
+        for (const std::uint32_t j : north) test(j);
+      }
+    }
   start_.resize(n + 1);
   std::uint32_t sum = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -116,11 +122,7 @@ void NeighbourLists::build(std::span<const bt::Vec2> positions, double range_m, 
     list_[count_[j]++] = i;
     list_[count_[i]++] = j;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    // The smaller neighbours came first, ascending, then the larger ones: sort those.
-    const auto first = list_.begin() + start_[i], last = list_.begin() + start_[i + 1];
-    std::sort(std::partition_point(first, last, [i](std::uint32_t j) { return j < i; }), last);
-  }
+  for (std::size_t i = 0; i < n; ++i) std::sort(list_.begin() + start_[i], list_.begin() + start_[i + 1]);
 }
 
 }  // namespace swarmbt::sim

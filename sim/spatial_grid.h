@@ -61,10 +61,24 @@ class SpatialGrid {
 
   int columns() const { return columns_; }
   int rows() const { return rows_; }
+  /// The items filed in cells (row, first) .. (row, last) (in the grid), cell by cell.
+  std::span<const std::uint32_t> cells(int row, int first, int last) const {
+    const std::size_t base = static_cast<std::size_t>(row) * static_cast<std::size_t>(columns_);
+    return {items_.data() + start_[base + static_cast<std::size_t>(first)],
+            items_.data() + start_[base + static_cast<std::size_t>(last) + 1]};
+  }
 
  private:
-  int column(double x) const;
-  int row(double y) const;
+  // The cell column (row) of x (y), clamped to the grid; NaN gives the last one. Truncation
+  // is floor here: the value is not negative.
+  int column(double x) const {
+    const double c = (x - x0_m_) * invCell_;
+    return c < 0 ? 0 : !(c < columns_) ? columns_ - 1 : static_cast<int>(c);
+  }
+  int row(double y) const {
+    const double r = (y - y0_m_) * invCell_;
+    return r < 0 ? 0 : !(r < rows_) ? rows_ - 1 : static_cast<int>(r);
+  }
   void fill(std::size_t count);  // start_ from counts_, then the items in ascending order
 
   double x0_m_ = 0, y0_m_ = 0, invCell_ = 1;

@@ -196,7 +196,7 @@ class World {
   // Free flight (`<Physics free="direct"/>`, world_free_flight.cpp): physics() for it.
   void physicsWithFreeFlight();
   void chooseFreeRobots();
-  bool clearOfEverything(std::size_t i, double margin_m) const;
+  double clearance(std::size_t i) const;  // metres from touching a robot or wall (< 0: touching)
   b2Vec2 bodyVelocity(const Robot& r) const;
   bt::Vec2 motorForce(std::size_t i);  // F = m (v_target − v)/τ, plus motor noise
   void readPoses();                    // the robots' and carried loads' poses after the physics

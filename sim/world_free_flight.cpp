@@ -31,17 +31,16 @@ double closingMargin(double fastest_mps, double forceNoise_N) {
 
 b2Vec2 World::bodyVelocity(const Robot& r) const { return r.inFlight ? r.flight.velocity : r.body->GetLinearVelocity(); }
 
-bool World::clearOfEverything(std::size_t i, double margin_m) const {
+double World::clearance(std::size_t i) const {
   const bt::Vec2 p = positions_[i];
   const Region a = scenario_.arena();
-  const double wall = kWallContact_m + margin_m;
-  if (p.x - a.xmin_m <= wall || a.xmax_m - p.x <= wall || p.y - a.ymin_m <= wall || a.ymax_m - p.y <= wall) return false;
-  const double reach = kRobotContact_m + margin_m;
+  const double wall = std::min({p.x - a.xmin_m, a.xmax_m - p.x, p.y - a.ymin_m, a.ymax_m - p.y}) - kWallContact_m;
+  double nearest2 = kCameraRange_m * kCameraRange_m;  // near_ holds the robots within r_bcam
   for (const std::uint32_t j : near_.of(i)) {
     const bt::Vec2 d = positions_[j] - p;
-    if (d.x * d.x + d.y * d.y <= reach * reach) return false;
+    nearest2 = std::min(nearest2, d.x * d.x + d.y * d.y);
   }
-  return true;
+  return std::min(wall, std::sqrt(nearest2) - kRobotContact_m);
 }
 
 // Before the physics of a control step: a robot flies when it carries nothing and nothing can
@@ -56,8 +55,9 @@ void World::chooseFreeRobots() {
   const double margin = closingMargin(fastest, scenario_.noise.force_N);
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
-    const bool fly = sensed && r.state.carrying < 0 && clearOfEverything(i, margin);
-    if (r.inFlight && sensed && !clearOfEverything(i, 0.0)) ++flightCounts_.overlaps;
+    const double gap = sensed ? clearance(i) : 0.0;
+    const bool fly = sensed && r.state.carrying < 0 && gap > margin;
+    if (r.inFlight && sensed && gap <= 0.0) ++flightCounts_.overlaps;
     if (fly && !r.inFlight) {
       r.flight = {r.body->GetPosition(), r.body->GetLinearVelocity()};
       r.body->SetEnabled(false);  // out of Box2D's islands, broad phase and contacts
