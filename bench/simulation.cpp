@@ -185,10 +185,11 @@ sim::Scenario scaledThesis(int robots, bool spread) {
 
 // One simulated second of N robots running the reference controller, after 10 s of exploration
 // and 2 s of the controller (set up untimed in every iteration): seconds 12 to 13 of a run.
-void swarmSecond(benchmark::State& state, bool spread) {
+void swarmSecond(benchmark::State& state, bool spread, bool freeFlight = false) {
   const Controllers& c = controllers();
   const int n = static_cast<int>(state.range(0));
-  const sim::Scenario scenario = scaledThesis(n, spread);
+  sim::Scenario scenario = scaledThesis(n, spread);
+  scenario.direct_free_robots = freeFlight;
   const auto explore = c.factory(*c.explore), controller = c.factory(*c.transport);
   std::uint64_t seed = 1;
   for (auto _ : state) {
@@ -218,6 +219,9 @@ void swarmSecond(benchmark::State& state, bool spread) {
 }
 // The robots spread over the arena: the same density everywhere, at every N.
 void BM_SwarmSecond(benchmark::State& state) { swarmSecond(state, true); }
+// The same with free flight (`<Physics free="direct"/>`): the robots clear of everything are
+// not stepped by Box2D.
+void BM_SwarmSecondFree(benchmark::State& state) { swarmSecond(state, true, true); }
 // The robots starting in the thesis' start region, scaled: denser, the more so the larger N.
 void BM_SwarmSecondClustered(benchmark::State& state) { swarmSecond(state, false); }
 // Iterations: about 40,000 robot-steps timed at every size.
@@ -226,6 +230,11 @@ BENCHMARK(BM_SwarmSecond)->Arg(64)->Iterations(64)->Unit(benchmark::kMillisecond
 BENCHMARK(BM_SwarmSecond)->Arg(256)->Iterations(16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwarmSecond)->Arg(1024)->Iterations(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwarmSecond)->Arg(4096)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondFree)->Arg(16)->Iterations(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondFree)->Arg(64)->Iterations(64)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondFree)->Arg(256)->Iterations(16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondFree)->Arg(1024)->Iterations(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SwarmSecondFree)->Arg(4096)->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwarmSecondClustered)->Arg(16)->Iterations(256)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwarmSecondClustered)->Arg(64)->Iterations(64)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SwarmSecondClustered)->Arg(256)->Iterations(16)->Unit(benchmark::kMillisecond);

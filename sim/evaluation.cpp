@@ -69,9 +69,13 @@ Evaluation evaluate(const Scenario& scenario, const ControllerFactory& explore, 
   const std::size_t n = world.robotCount();
   std::vector<std::unique_ptr<bt::Tree>> exploreTrees(n), controlTrees(n);
   std::vector<bt::Tree*> explorePtrs(n), controlPtrs(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  // All exploration trees, then all controller trees: each phase ticks trees that lie
+  // together in memory (at a thousand robots they no longer fit the caches).
+  for (std::size_t i = 0; i < n; ++i)
     if (explore) exploreTrees[i] = explore(i, explorationSeed(seed, i));
+  for (std::size_t i = 0; i < n; ++i)
     if (controller) controlTrees[i] = controller(i, controllerSeed(seed, i));
+  for (std::size_t i = 0; i < n; ++i) {
     explorePtrs[i] = exploreTrees[i].get();
     controlPtrs[i] = controlTrees[i].get();
   }
