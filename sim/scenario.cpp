@@ -185,6 +185,17 @@ class Reader {
     }
   }
   // A real number attribute; `target` unchanged when absent (or `required` reports it).
+  // A required attribute that is `no` or `yes`: target = (value is `yes`).
+  void choice(const tinyxml2::XMLElement* e, const std::string& path, const char* name, const char* no, const char* yes,
+              bool& target) {
+    const char* text = e->Attribute(name);
+    if (!text)
+      error(e, path, std::string("missing attribute ") + name);
+    else if (std::string_view(text) == yes)
+      target = true;
+    else if (std::string_view(text) != no)
+      error(e, path, std::string(name) + " must be \"" + no + "\" or \"" + yes + "\", got \"" + bt::quoted(text) + "\"");
+  }
   void number(const tinyxml2::XMLElement* e, const std::string& path, const char* name, double& target, bool required = false) {
     const char* text = e->Attribute(name);
     if (!text) {
@@ -495,22 +506,10 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
     } else if (tag == "Agreement") {
       at.agreement = e->GetLineNum();
       rd.onlyAttributes(e, path, {"flooding"});
-      const char* flooding = e->Attribute("flooding");
-      if (!flooding)
-        rd.error(e, path, "missing attribute flooding");
-      else if (std::string(flooding) == "all")
-        s.flood_all_loads = true;
-      else if (std::string(flooding) != "large")
-        rd.error(e, path, "flooding must be \"large\" or \"all\", got \"" + std::string(flooding) + "\"");
+      rd.choice(e, path, "flooding", "large", "all", s.flood_all_loads);
     } else if (tag == "Physics") {
       rd.onlyAttributes(e, path, {"free"});
-      const char* free = e->Attribute("free");
-      if (!free)
-        rd.error(e, path, "missing attribute free");
-      else if (std::string(free) == "direct")
-        s.direct_free_robots = true;
-      else if (std::string(free) != "box2d")
-        rd.error(e, path, "free must be \"box2d\" or \"direct\", got \"" + bt::quoted(free) + "\"");
+      rd.choice(e, path, "free", "box2d", "direct", s.direct_free_robots);
     } else if (tag == "Noise" || tag == "Failures" || tag == "Task") {  // sim/noise_model.cpp
       if (tag == "Failures") at.failures = e->GetLineNum();
       bt::Diagnostics found;
