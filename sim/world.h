@@ -157,7 +157,7 @@ class World {
     int multiplicity = 0;                                   // m of the load seen
     int messageLoad = 0;                                    // l of the last broadcast message
     int point = -1;  // lifting point of the flooded agreement it votes for (kept while carrying)
-    bool inFlight = false;  // asleep in Box2D and moved by stepFreeBody (world_free_flight.cpp)
+    bool inFlight = false;  // disabled in Box2D and moved by stepFreeBody (world_free_flight.cpp)
     FreeBody flight;        // its centre and velocity while in flight
   };
   struct Load {
