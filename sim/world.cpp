@@ -10,6 +10,7 @@
 #include "bt/random.h"
 #include "nodes/robot_blackboard.h"
 #include "nodes/robot_io.h"
+#include "sim/box2d_convert.h"
 #include "sim/box2d_timer.h"
 #include "sim/kinematics.h"
 #include "sim/placement.h"
@@ -21,9 +22,6 @@ namespace {
 constexpr uint16 kWallBits = 0x0001;
 constexpr uint16 kRobotBits = 0x0002;
 constexpr uint16 kLoadBits = 0x0004;
-
-b2Vec2 toB2(bt::Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-bt::Vec2 fromB2(b2Vec2 v) { return {static_cast<double>(v.x), static_cast<double>(v.y)}; }
 
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }

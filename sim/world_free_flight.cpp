@@ -6,13 +6,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/box2d_convert.h"
 #include "sim/world.h"
 
 namespace swarmbt::sim {
 namespace {
-
-b2Vec2 toB2(bt::Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
-bt::Vec2 fromB2(b2Vec2 v) { return {static_cast<double>(v.x), static_cast<double>(v.y)}; }
 
 // A disc touches another disc (b2CollideCircles) within 2r of its centre and a wall
 // (b2CollidePolygonAndCircle) within r + b2_polygonRadius of the wall's face.
@@ -49,9 +47,8 @@ void World::chooseFreeRobots() {
   // near_ and positions_ are of the present poses only right after sense().
   const bool sensed = sensedAt_ == steps_;
   double fastest = 0;
-  for (const Robot& r : robots_) {
+  for (const Robot& r : robots_)
     fastest = std::max({fastest, fastLength(fromB2(bodyVelocity(r))), fastLength(r.state.target_mps)});
-  }
   const double margin = closingMargin(fastest, scenario_.noise.force_N);
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];

@@ -10,12 +10,11 @@
 #include <limits>
 #include <numbers>
 
+#include "sim/box2d_convert.h"
 #include "sim/world.h"
 
 namespace swarmbt::sim {
 namespace {
-
-b2Vec2 toB2(bt::Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
 
 // Whether a circle (centre in the camera's frame) touches the camera square.
 bool touchesCamera(bt::Vec2 local, double radius) {
