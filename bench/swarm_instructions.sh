@@ -4,7 +4,10 @@
 # every robot stepped by Box2D (the same file without that line), both under valgrind's
 # cachegrind, which counts every instruction executed: unlike wall time, the counts do not
 # depend on what else the machine runs (issue 14, docs/simulator.md "Free robots"). Checks
-# that both runs give the same JSON. About 3 minutes on 2 cores.
+# that both runs give the same JSON. Then the instructions per robot and control step inside
+# World::step of BM_SwarmSecondFree/N (the same density at every N) for N = 16, 1,024 and
+# 4,096: what the step's work costs apart from the memory it waits for. About 8 minutes on
+# 2 cores.
 #   bench/swarm_instructions.sh [BUILD_DIR]
 set -euo pipefail
 build=${1:-build}
@@ -27,3 +30,18 @@ awk -v f="$(refs free)" -v b="$(refs box2d)" -v same="$same" 'BEGIN {
   printf "every robot in Box2D: %.3f G instructions (%.0f per robot and control step)\n", b / 1e9, b / steps
   printf "free flight:          %.3f G instructions (%.0f per robot and control step)\n", f / 1e9, f / steps
   printf "free flight saves %.1f %%, with %s\n", 100 * (b - f) / b, same }'
+
+# Swarm size: instructions inside World::step only (the benchmark's set-up steps included: 130
+# control steps per iteration, 256 / 4 / 2 iterations at 16 / 1,024 / 4,096 robots).
+size() {  # N ITERATIONS
+  valgrind --tool=callgrind --toggle-collect='swarmbt::sim::World::step*' --callgrind-out-file=/dev/null \
+    "$build/bench/bench_simulation" --benchmark_filter="SwarmSecondFree/$1/" > "$work/size$1.log" 2>&1
+  local refs
+  refs=$(grep -o 'Collected : [0-9]*' "$work/size$1.log" | cut -d' ' -f3)
+  awk -v n="$1" -v k="$2" -v r="$refs" 'BEGIN { printf "%5d robots: %.0f instructions per robot and control step in World::step\n", n, r / (n * k * 130) }'
+}
+size 16 256 > "$work/s16" &
+size 1024 4 > "$work/s1024"
+wait
+cat "$work/s16" "$work/s1024"
+size 4096 2
