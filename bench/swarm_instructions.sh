@@ -6,8 +6,8 @@
 # depend on what else the machine runs (issue 14, docs/simulator.md "Free robots"). Checks
 # that both runs give the same JSON. Then the instructions per robot and control step inside
 # World::step of BM_SwarmSecondFree/N (the same density at every N) for N = 16, 1,024 and
-# 4,096: what the step's work costs apart from the memory it waits for. About 8 minutes on
-# 2 cores.
+# 4,096: what the step's work costs apart from the memory it waits for. A few minutes on 2
+# cores (valgrind runs some 50 times slower).
 #   bench/swarm_instructions.sh [BUILD_DIR]
 set -euo pipefail
 build=${1:-build}
