@@ -40,23 +40,8 @@ class SpatialGrid {
   void forEachNear(bt::Vec2 p, double reach_m, F&& f) const {
     const int c0 = column(p.x - reach_m), c1 = column(p.x + reach_m);
     const int r0 = row(p.y - reach_m), r1 = row(p.y + reach_m);
-    for (int r = r0; r <= r1; ++r) {
-      const std::size_t base = static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_);
-      const std::uint32_t from = start_[base + static_cast<std::size_t>(c0)];
-      const std::uint32_t to = start_[base + static_cast<std::size_t>(c1) + 1];
-      for (std::uint32_t k = from; k < to; ++k) f(items_[k]);
-    }
-  }
-
-  /// How many items forEachNear(p, reach_m, f) reports.
-  std::size_t countNear(bt::Vec2 p, double reach_m) const {
-    const int c0 = column(p.x - reach_m), c1 = column(p.x + reach_m);
-    std::size_t count = 0;
-    for (int r = row(p.y - reach_m), r1 = row(p.y + reach_m); r <= r1; ++r) {
-      const std::size_t base = static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_);
-      count += start_[base + static_cast<std::size_t>(c1) + 1] - start_[base + static_cast<std::size_t>(c0)];
-    }
-    return count;
+    for (int r = r0; r <= r1; ++r)
+      for (const std::uint32_t item : cells(r, c0, c1)) f(item);
   }
 
   int columns() const { return columns_; }
