@@ -192,28 +192,40 @@ void swarmSecond(benchmark::State& state, bool spread, bool freeFlight = false) 
   scenario.direct_free_robots = freeFlight;
   const auto explore = c.factory(*c.explore), controller = c.factory(*c.transport);
   std::uint64_t seed = 1;
+  sim::StageTimes times;
   for (auto _ : state) {
     state.PauseTiming();
     auto world = std::make_unique<sim::World>(scenario, seed);
     std::vector<std::unique_ptr<bt::Tree>> exploreTrees, controlTrees;
     std::vector<bt::Tree*> explorePtrs, controlPtrs;
+    // As evaluate() builds them: all exploration trees, then all controller trees.
     for (std::size_t i = 0; i < world->robotCount(); ++i) {
       exploreTrees.push_back(explore(i, sim::explorationSeed(seed, i)));
-      controlTrees.push_back(controller(i, sim::controllerSeed(seed, i)));
       explorePtrs.push_back(exploreTrees.back().get());
+    }
+    for (std::size_t i = 0; i < world->robotCount(); ++i) {
+      controlTrees.push_back(controller(i, sim::controllerSeed(seed, i)));
       controlPtrs.push_back(controlTrees.back().get());
     }
     for (int k = 0; k < 100; ++k) world->step(explorePtrs);
     world->beginScoring();
     for (int k = 0; k < 20; ++k) world->step(controlPtrs);  // the controller's trees warm
+    world->enableTiming(true);
     state.ResumeTiming();
     for (int k = 0; k < 10; ++k) world->step(controlPtrs);
     state.PauseTiming();
+    times += world->stageTimes();
     world.reset();
     ++seed;
     state.ResumeTiming();
   }
   state.counters["robots"] = n;
+  const double perRobotStep = 1e9 / (static_cast<double>(times.steps) * n);  // ns
+  state.counters["sense_ns"] = times.sense_s * perRobotStep;
+  state.counters["control_ns"] = times.control_s * perRobotStep;
+  state.counters["messaging_ns"] = times.messaging_s * perRobotStep;
+  state.counters["act_ns"] = times.act_s * perRobotStep;
+  state.counters["physics_ns"] = times.physics_s * perRobotStep;
   state.counters["robot_step"] =
       benchmark::Counter(10.0 * n, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }

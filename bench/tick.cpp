@@ -49,12 +49,11 @@ bt::Node& make(bt::Tree& tree, const char* name, const std::vector<std::string>&
     else
       resolved.push_back(info.vector ? nodes::Arg(bb.vectorIn(*entry)) : nodes::Arg(bb.scalarIn(*entry)));
   }
-  const nodes::BuildContext ctx{resolved, tree.rng()};
-  return tree.adopt(spec->make(ctx));
+  return spec->make(nodes::BuildContext{resolved, tree});
 }
 
 std::unique_ptr<bt::Tree> explorationTree(std::uint64_t seed) {
-  auto tree = std::make_unique<bt::Tree>(nodes::robotBlackboardSchema(), seed);
+  auto tree = std::make_unique<bt::Tree>(nodes::robotBlackboardLayout(), seed);
   bt::Node& root = make(*tree, "ReactiveFallback", {});
   bt::Node& seq = make(*tree, "ReactiveSequence", {});
   seq.addChild(&make(*tree, "Ifsect", {"{vprox}", "0", "127"}));

@@ -2,36 +2,38 @@
 
 namespace swarmbt::bt {
 
-Blackboard::Blackboard(std::vector<EntrySpec> schema) : schema_(std::move(schema)) {
+BlackboardLayout::BlackboardLayout(std::vector<EntrySpec> schema) : schema_(std::move(schema)) {
   slot_.reserve(schema_.size());
-  for (std::size_t i = 0; i < schema_.size(); ++i) {
-    const EntrySpec& e = schema_[i];
+  for (const EntrySpec& e : schema_) {
     if (e.type == ValueType::Scalar) {
-      slot_.push_back(scalars_.size());
-      scalars_.push_back(e.initialScalar);
+      if (e.resetEachTick) scalarResets_.push_back({scalarCount_, e.initialScalar});
+      slot_.push_back(scalarCount_++);
     } else {
-      slot_.push_back(vectors_.size());
-      vectors_.push_back(e.initialVector);
+      if (e.resetEachTick) vectorResets_.push_back({vectorCount_, e.initialVector});
+      slot_.push_back(vectorCount_++);
     }
-    if (e.resetEachTick) resetEntries_.push_back(i);
+  }
+}
+
+Blackboard::Blackboard(std::vector<EntrySpec> schema)
+    : Blackboard(std::make_shared<const BlackboardLayout>(std::move(schema))) {}
+
+Blackboard::Blackboard(std::shared_ptr<const BlackboardLayout> layout, std::pmr::memory_resource* memory)
+    : layout_(std::move(layout)), scalars_(memory), vectors_(memory) {
+  scalars_.reserve(layout_->scalarCount());
+  vectors_.reserve(layout_->vectorCount());
+  for (const EntrySpec& e : layout_->schema()) {
+    if (e.type == ValueType::Scalar)
+      scalars_.push_back(e.initialScalar);
+    else
+      vectors_.push_back(e.initialVector);
   }
 }
 
 std::optional<std::size_t> Blackboard::find(std::string_view name) const {
-  for (std::size_t i = 0; i < schema_.size(); ++i)
-    if (schema_[i].name == name) return i;
+  for (std::size_t i = 0; i < schema().size(); ++i)
+    if (schema()[i].name == name) return i;
   return std::nullopt;
-}
-
-void Blackboard::beginTick() {
-  for (std::size_t entry : resetEntries_) {
-    const EntrySpec& e = schema_[entry];
-    if (e.type == ValueType::Scalar)
-      scalars_[slot_[entry]] = e.initialScalar;
-    else
-      vectors_[slot_[entry]] = e.initialVector;
-  }
-  onceWritten_ = false;
 }
 
 }  // namespace swarmbt::bt

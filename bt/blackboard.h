@@ -1,6 +1,8 @@
 #pragma once
 #include <cmath>
 #include <cstddef>
+#include <memory>
+#include <memory_resource>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -66,49 +68,81 @@ struct Out {
 using ScalarOut = Out<double>;
 using VectorOut = Out<Vec2>;
 
+/// A schema and where each of its entries lives (slot in the scalars or the vectors), worked
+/// out once and shared by every blackboard of that schema: a thousand robots' trees keep one
+/// copy of the names and texts, not a thousand (issue 14).
+class BlackboardLayout {
+ public:
+  explicit BlackboardLayout(std::vector<EntrySpec> schema);
+
+  const std::vector<EntrySpec>& schema() const { return schema_; }
+  std::size_t slot(std::size_t entry) const { return slot_[entry]; }
+  std::size_t scalarCount() const { return scalarCount_; }
+  std::size_t vectorCount() const { return vectorCount_; }
+  /// The entries beginTick resets, as (slot, initial value).
+  template <class T>
+  struct Reset {
+    std::size_t slot;
+    T initial;
+  };
+  const std::vector<Reset<double>>& scalarResets() const { return scalarResets_; }
+  const std::vector<Reset<Vec2>>& vectorResets() const { return vectorResets_; }
+
+ private:
+  std::vector<EntrySpec> schema_;
+  std::vector<std::size_t> slot_;  // entry -> index into the scalars or the vectors
+  std::size_t scalarCount_ = 0, vectorCount_ = 0;
+  std::vector<Reset<double>> scalarResets_;
+  std::vector<Reset<Vec2>> vectorResets_;
+};
+
 /// A typed blackboard: each entry lives in a fixed slot; names are looked up only when a tree
 /// is built (find / in / out), never while it ticks.
 class Blackboard {
  public:
   explicit Blackboard(std::vector<EntrySpec> schema);
+  /// A blackboard of a shared layout, its values allocated from `memory` (a tree's arena).
+  explicit Blackboard(std::shared_ptr<const BlackboardLayout> layout,
+                      std::pmr::memory_resource* memory = std::pmr::get_default_resource());
   Blackboard(const Blackboard&) = delete;
   Blackboard& operator=(const Blackboard&) = delete;
 
-  const std::vector<EntrySpec>& schema() const { return schema_; }
+  const std::vector<EntrySpec>& schema() const { return layout_->schema(); }
   /// Index of an entry in the schema, or nullopt.
   std::optional<std::size_t> find(std::string_view name) const;
-  const EntrySpec& spec(std::size_t entry) const { return schema_[entry]; }
+  const EntrySpec& spec(std::size_t entry) const { return layout_->schema()[entry]; }
 
-  ScalarIn scalarIn(std::size_t entry) const { return {&scalars_[slot_[entry]]}; }
-  VectorIn vectorIn(std::size_t entry) const { return {&vectors_[slot_[entry]]}; }
-  ScalarOut scalarOut(std::size_t entry) { return {&scalars_[slot_[entry]], guardFor(entry)}; }
-  VectorOut vectorOut(std::size_t entry) { return {&vectors_[slot_[entry]], guardFor(entry)}; }
+  ScalarIn scalarIn(std::size_t entry) const { return {&scalars_[layout_->slot(entry)]}; }
+  VectorIn vectorIn(std::size_t entry) const { return {&vectors_[layout_->slot(entry)]}; }
+  ScalarOut scalarOut(std::size_t entry) { return {&scalars_[layout_->slot(entry)], guardFor(entry)}; }
+  VectorOut vectorOut(std::size_t entry) { return {&vectors_[layout_->slot(entry)], guardFor(entry)}; }
 
   /// Direct access for the owner (the simulator filling in sensor values, a test, `tick`).
-  double& scalar(std::size_t entry) { return scalars_[slot_[entry]]; }
-  Vec2& vector(std::size_t entry) { return vectors_[slot_[entry]]; }
-  double scalar(std::size_t entry) const { return scalars_[slot_[entry]]; }
-  Vec2 vector(std::size_t entry) const { return vectors_[slot_[entry]]; }
+  double& scalar(std::size_t entry) { return scalars_[layout_->slot(entry)]; }
+  Vec2& vector(std::size_t entry) { return vectors_[layout_->slot(entry)]; }
+  double scalar(std::size_t entry) const { return scalars_[layout_->slot(entry)]; }
+  Vec2 vector(std::size_t entry) const { return vectors_[layout_->slot(entry)]; }
 
   /// Resets the entries marked resetEachTick and clears the once-per-tick flag.
-  void beginTick();
-  /// A hint (Tree::prefetch): starts fetching the values and the entries beginTick resets.
+  void beginTick() {
+    for (const auto& r : layout_->scalarResets()) scalars_[r.slot] = r.initial;
+    for (const auto& r : layout_->vectorResets()) vectors_[r.slot] = r.initial;
+    onceWritten_ = false;
+  }
+  /// A hint (Tree::prefetch): starts fetching the values.
   void prefetch() const {
     __builtin_prefetch(scalars_.data());
     __builtin_prefetch(vectors_.data());
-    for (const std::size_t entry : resetEntries_) __builtin_prefetch(&schema_[entry]);
   }
   /// Whether an entry of the once-per-tick group was written in this tick.
   bool onceWritten() const { return onceWritten_; }
 
  private:
-  bool* guardFor(std::size_t entry) { return schema_[entry].oncePerTick ? &onceWritten_ : nullptr; }
+  bool* guardFor(std::size_t entry) { return spec(entry).oncePerTick ? &onceWritten_ : nullptr; }
 
-  std::vector<EntrySpec> schema_;
-  std::vector<std::size_t> slot_;  // entry -> index into scalars_ or vectors_
-  std::vector<double> scalars_;
-  std::vector<Vec2> vectors_;
-  std::vector<std::size_t> resetEntries_;
+  std::shared_ptr<const BlackboardLayout> layout_;
+  std::pmr::vector<double> scalars_;
+  std::pmr::vector<Vec2> vectors_;
   bool onceWritten_ = false;
 };
 

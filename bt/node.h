@@ -1,7 +1,10 @@
 #pragma once
 #include <cstddef>
+#include <memory_resource>
+#include <span>
 #include <vector>
 
+#include "bt/arena_allocator.h"
 #include "bt/status.h"
 
 namespace swarmbt::bt {
@@ -33,7 +36,12 @@ class Node {
   bool running() const { return running_; }
 
   void addChild(Node* child) { children_.push_back(child); }
-  const std::vector<Node*>& children() const { return children_; }
+  /// Room for n children, so that adding them allocates once.
+  void reserveChildren(std::size_t n) { children_.reserve(n); }
+  std::span<Node* const> children() const { return children_; }
+  /// Where the child list is allocated from: a Tree gives the nodes it makes its arena, before
+  /// any child is added (the list must be empty).
+  void allocateChildrenFrom(std::pmr::memory_resource* arena) { children_ = Children(ArenaAllocator<Node*>(arena)); }
 
  protected:
   virtual Status onTick() = 0;
@@ -43,7 +51,8 @@ class Node {
     for (std::size_t i = from; i < children_.size(); ++i) children_[i]->halt();
   }
 
-  std::vector<Node*> children_;
+  using Children = std::vector<Node*, ArenaAllocator<Node*>>;
+  Children children_;
 
  private:
   bool running_ = false;

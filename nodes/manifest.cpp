@@ -1,5 +1,7 @@
 #include "nodes/manifest.h"
 
+#include "bt/tree.h"
+
 #include "bt/composite.h"
 #include "bt/decorators.h"
 #include "nodes/actions.h"
@@ -17,16 +19,16 @@ template <class T>
 T slot(const BuildContext& c, std::size_t i) { return std::get<T>(c.args[i]); }
 
 template <Status Decisive, Composite::Memory M>
-std::unique_ptr<bt::Node> makeComposite(const BuildContext&) {
-  return std::make_unique<Composite>(Decisive, M);
+bt::Node& makeComposite(const BuildContext& c) {
+  return c.tree.make<Composite>(Decisive, M);
 }
 template <StatusMapper::Mode M>
-std::unique_ptr<bt::Node> makeMapper(const BuildContext&) {
-  return std::make_unique<StatusMapper>(M);
+bt::Node& makeMapper(const BuildContext& c) {
+  return c.tree.make<StatusMapper>(M);
 }
 template <Status S>
-std::unique_ptr<bt::Node> makeConstant(const BuildContext&) {
-  return std::make_unique<Constant>(S);
+bt::Node& makeConstant(const BuildContext& c) {
+  return c.tree.make<Constant>(S);
 }
 
 const ArgSpec kDs{"d", ArgType::ScalarWrite, "scalar entry written"};
@@ -60,39 +62,39 @@ std::vector<NodeSpec> buildManifest() {
   decorator("ForceFailure", makeMapper<StatusMapper::Mode::ForceFailure>, "FAILURE unless RUNNING (Algorithm 6)");
   m.push_back({"Repeat", NodeKind::Decorator, {{"n", ArgType::N100, "number of child successes"}}, 1, 1,
                false, "Repeati", "RUNNING until the child has succeeded n times (Algorithm 8)",
-               [](const BuildContext& c) -> std::unique_ptr<bt::Node> {
-                 return std::make_unique<bt::Repeat>(static_cast<int>(lit(c, 0)));
+               [](const BuildContext& c) -> bt::Node& {
+                 return c.tree.make<bt::Repeat>(static_cast<int>(lit(c, 0)));
                }});
 
   auto action = [&](std::string_view name, std::vector<ArgSpec> args, std::string_view text, Factory f) {
     m.push_back({name, NodeKind::Action, std::move(args), 0, 0, false, name, text, f});
   };
   action("Movcs", {kDs, {"i", ArgType::I8, "constant"}}, "d <- i",
-         [](const BuildContext& c) -> std::unique_ptr<bt::Node> {
-           return std::make_unique<Movcs>(slot<bt::ScalarOut>(c, 0), lit(c, 1));
+         [](const BuildContext& c) -> bt::Node& {
+           return c.tree.make<Movcs>(slot<bt::ScalarOut>(c, 0), lit(c, 1));
          });
   action("Movcv", {kDv, {"i", ArgType::Angle8, "direction pi*i/128"}}, "d <- (1, pi*i/128)",
-         [](const BuildContext& c) -> std::unique_ptr<bt::Node> {
-           return std::make_unique<Movcv>(slot<bt::VectorOut>(c, 0), lit(c, 1));
+         [](const BuildContext& c) -> bt::Node& {
+           return c.tree.make<Movcv>(slot<bt::VectorOut>(c, 0), lit(c, 1));
          });
   action("Movpv", {kDv, kS1v, {"i", ArgType::Angle8, "half-width pi*|i|/128 of the sector"}},
          "d <- unit vector at a random angle within the sector around s1",
-         [](const BuildContext& c) -> std::unique_ptr<bt::Node> {
-           return std::make_unique<Movpv>(slot<bt::VectorOut>(c, 0), slot<bt::VectorIn>(c, 1), lit(c, 2), c.rng);
+         [](const BuildContext& c) -> bt::Node& {
+           return c.tree.make<Movpv>(slot<bt::VectorOut>(c, 0), slot<bt::VectorIn>(c, 1), lit(c, 2), c.tree.rng());
          });
   action("Mulas", {kDs, kS1s, kF, kS2s}, "d <- s1 + f*s2",
-         [](const BuildContext& c) -> std::unique_ptr<bt::Node> {
-           return std::make_unique<Mulas>(slot<bt::ScalarOut>(c, 0), slot<bt::ScalarIn>(c, 1), lit(c, 2),
+         [](const BuildContext& c) -> bt::Node& {
+           return c.tree.make<Mulas>(slot<bt::ScalarOut>(c, 0), slot<bt::ScalarIn>(c, 1), lit(c, 2),
                                           slot<bt::ScalarIn>(c, 3));
          });
   action("Mulav", {kDv, kS1v, kF, kS2v}, "d <- s1 + f*s2 (vectors)",
-         [](const BuildContext& c) -> std::unique_ptr<bt::Node> {
-           return std::make_unique<Mulav>(slot<bt::VectorOut>(c, 0), slot<bt::VectorIn>(c, 1), lit(c, 2),
+         [](const BuildContext& c) -> bt::Node& {
+           return c.tree.make<Mulav>(slot<bt::VectorOut>(c, 0), slot<bt::VectorIn>(c, 1), lit(c, 2),
                                           slot<bt::VectorIn>(c, 3));
          });
   action("Rotav", {kDv, kS1v, {"i", ArgType::Angle8, "rotation pi*i/128"}, kS2v}, "d <- s1 + R(s2, pi*i/128)",
-         [](const BuildContext& c) -> std::unique_ptr<bt::Node> {
-           return std::make_unique<Rotav>(slot<bt::VectorOut>(c, 0), slot<bt::VectorIn>(c, 1), lit(c, 2),
+         [](const BuildContext& c) -> bt::Node& {
+           return c.tree.make<Rotav>(slot<bt::VectorOut>(c, 0), slot<bt::VectorIn>(c, 1), lit(c, 2),
                                           slot<bt::VectorIn>(c, 3));
          });
 
@@ -102,14 +104,14 @@ std::vector<NodeSpec> buildManifest() {
   };
   condition("Ifprob", {kS1s, {"k", ArgType::Fx53, "steepness"}, {"l", ArgType::Fx53, "centre"}}, false,
             "SUCCESS with probability 1/(1+exp(k*(l-s1)))",
-            [](const BuildContext& c) -> std::unique_ptr<bt::Node> {
-              return std::make_unique<Ifprob>(slot<bt::ScalarIn>(c, 0), lit(c, 1), lit(c, 2), c.rng);
+            [](const BuildContext& c) -> bt::Node& {
+              return c.tree.make<Ifprob>(slot<bt::ScalarIn>(c, 0), lit(c, 1), lit(c, 2), c.tree.rng());
             });
   condition("Ifsect",
             {kS1v, {"i", ArgType::Angle8, "sector centre pi*i/128"}, {"j", ArgType::I8, "sector half-width pi*|j|/256"}},
             false, "SUCCESS if s1 lies in the sector (j = 0: if |s1| < 0.1)",
-            [](const BuildContext& c) -> std::unique_ptr<bt::Node> {
-              return std::make_unique<Ifsect>(slot<bt::VectorIn>(c, 0), lit(c, 1), lit(c, 2));
+            [](const BuildContext& c) -> bt::Node& {
+              return c.tree.make<Ifsect>(slot<bt::VectorIn>(c, 0), lit(c, 1), lit(c, 2));
             });
   condition("AlwaysSuccess", {}, true, "SUCCESS", makeConstant<Status::Success>);
   condition("AlwaysFailure", {}, true, "FAILURE", makeConstant<Status::Failure>);

@@ -8,6 +8,7 @@
 #include "bt/blackboard.h"
 #include "bt/node.h"
 #include "bt/random.h"
+#include "bt/tree.h"
 #include "nodes/arg_types.h"
 
 namespace swarmbt::nodes {
@@ -27,12 +28,13 @@ struct ArgSpec {
 /// typed blackboard slot.
 using Arg = std::variant<double, bt::Vec2, bt::ScalarIn, bt::VectorIn, bt::ScalarOut, bt::VectorOut>;
 
-/// What a factory gets: the resolved arguments in order, and the tree's generator.
+/// What a factory gets: the resolved arguments in order, and the tree that makes the node (in
+/// its arena) and owns it; nodes that draw use the tree's generator.
 struct BuildContext {
   std::span<const Arg> args;
-  bt::Rng& rng;
+  bt::Tree& tree;
 };
-using Factory = std::unique_ptr<bt::Node> (*)(const BuildContext&);
+using Factory = bt::Node& (*)(const BuildContext&);
 
 /// One entry of the node manifest: everything the parser, the GP and the Groot export need to
 /// know about a primitive node. There is no other list of nodes.

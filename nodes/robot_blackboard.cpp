@@ -41,4 +41,9 @@ const std::vector<bt::EntrySpec>& robotBlackboardSchema() {
   return schema;
 }
 
+const std::shared_ptr<const bt::BlackboardLayout>& robotBlackboardLayout() {
+  static const auto layout = std::make_shared<const bt::BlackboardLayout>(robotBlackboardSchema());
+  return layout;
+}
+
 }  // namespace swarmbt::nodes

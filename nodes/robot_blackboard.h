@@ -1,5 +1,6 @@
 #pragma once
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "bt/blackboard.h"
@@ -19,5 +20,7 @@ enum RobotEntry : std::size_t {
 /// pvote and vvote are reset to 0 / (0, 0) at the start of every tick and form the
 /// once-per-tick group.
 const std::vector<bt::EntrySpec>& robotBlackboardSchema();
+/// The layout of that schema, made once and shared by every robot's tree.
+const std::shared_ptr<const bt::BlackboardLayout>& robotBlackboardLayout();
 
 }  // namespace swarmbt::nodes

@@ -7,6 +7,7 @@
 #include "bt/limits.h"
 #include "nodes/robot_blackboard.h"
 #include "xml/element_path.h"
+#include "xml/inlined_size.h"
 #include "xml/tree_index.h"
 #include "xml/values.h"
 
@@ -294,7 +295,8 @@ bt::Node* Builder::visitPrimitive(const XMLElement& e, const nodes::NodeSpec& sp
     children.push_back(visit(*c));
   --depth_;
   if (!good || !tree_ || !ok()) return nullptr;
-  bt::Node& node = tree_->adopt(spec.make(nodes::BuildContext{args, tree_->rng()}));
+  bt::Node& node = spec.make(nodes::BuildContext{args, *tree_});
+  node.reserveChildren(children.size());
   for (bt::Node* c : children) node.addChild(c);
   return &node;
 }
@@ -410,7 +412,11 @@ bt::Blackboard& checkingBlackboard() {
 
 std::unique_ptr<bt::Tree> buildTree(const XMLElement& body, const BehaviourLibrary& library, std::uint64_t seed,
                                     bt::Diagnostics& out, const std::string& file) {
-  auto tree = std::make_unique<bt::Tree>(nodes::robotBlackboardSchema(), seed);
+  // The arena's first block holds the whole tree: about 96 bytes a node (the node, its place
+  // in its parent's child list, the arena's alignment) and the blackboard's values.
+  const std::uint64_t nodes = InlinedSizes(library).ofTree(body).nodes;
+  const std::size_t arenaBytes = 256 + 96 * static_cast<std::size_t>(std::min<std::uint64_t>(nodes, 1u << 16));
+  auto tree = std::make_unique<bt::Tree>(nodes::robotBlackboardLayout(), seed, arenaBytes);
   bt::DiagnosticCap cap(out);
   Builder builder(library, tree.get(), tree->blackboard(), file, cap, true);
   bt::Node* root = builder.visit(body);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace swarmbt {
@@ -190,6 +191,45 @@ TEST(BlackboardTest, ANonFiniteWriteToTheGroupCountsAsItsWrite) {
   EXPECT_TRUE(bb.vectorOut(3).write({kNaN, 0}));
   EXPECT_EQ(bb.vector(3), (Vec2{0, 0}));
   EXPECT_FALSE(bb.scalarOut(2).write(1.0));
+}
+
+}  // namespace
+}  // namespace swarmbt
+
+namespace swarmbt {
+namespace {
+
+// Issue 14: blackboards of one schema share its layout (names, slots, resets) and keep their
+// values apart; the layout's reset list is what beginTick restores.
+TEST(BlackboardLayoutTest, IsSharedByItsBlackboardsWhoseValuesStayApart) {
+  const auto layout = std::make_shared<const bt::BlackboardLayout>(testSchema());
+  EXPECT_EQ(layout->scalarCount(), 3u);
+  EXPECT_EQ(layout->vectorCount(), 3u);
+  EXPECT_EQ(layout->slot(0), 0u);  // a
+  EXPECT_EQ(layout->slot(1), 0u);  // u
+  EXPECT_EQ(layout->slot(4), 2u);  // s
+  EXPECT_EQ(layout->slot(5), 2u);  // v
+  ASSERT_EQ(layout->scalarResets().size(), 1u);
+  EXPECT_EQ(layout->scalarResets()[0].slot, 1u);
+  EXPECT_EQ(layout->scalarResets()[0].initial, 7.0);
+  ASSERT_EQ(layout->vectorResets().size(), 1u);
+  EXPECT_EQ(layout->vectorResets()[0].slot, 1u);
+  EXPECT_EQ(layout->vectorResets()[0].initial, (Vec2{-1, 4}));
+
+  Blackboard first(layout), second(layout);
+  EXPECT_EQ(&first.schema(), &second.schema());
+  EXPECT_EQ(&first.schema(), &layout->schema());
+  first.scalar(4) = 11;
+  first.vector(3) = {8, 9};
+  first.scalarOut(2).write(3);
+  EXPECT_EQ(second.scalar(4), -2.0);
+  EXPECT_EQ(second.vector(3), (Vec2{-1, 4}));
+  EXPECT_FALSE(second.onceWritten());
+  EXPECT_TRUE(first.onceWritten());
+  first.beginTick();
+  EXPECT_EQ(first.scalar(2), 7.0);
+  EXPECT_EQ(first.vector(3), (Vec2{-1, 4}));
+  EXPECT_EQ(first.scalar(4), 11.0);  // not reset
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <vector>
 
 #include "bt/composite.h"
@@ -106,6 +107,54 @@ TEST(TreeTest, OwnsAdoptedAndMadeNodesAndItsSeededGenerator) {
   EXPECT_EQ(probe.seenP.size(), 1u);
   bt::Rng replica(42);
   for (int i = 0; i < 4; ++i) EXPECT_EQ(tree.rng().next(), replica.next());
+}
+
+/// Counts its destructions; always SUCCESS.
+class Counted final : public bt::Node {
+ public:
+  explicit Counted(int& destroyed) : destroyed_(destroyed) {}
+  ~Counted() override { ++destroyed_; }
+
+ protected:
+  Status onTick() override { return Status::Success; }
+
+ private:
+  int& destroyed_;
+};
+
+// Issue 14: the nodes a tree makes live in its arena. A tree far bigger than the arena's first
+// block still builds and ticks (the arena grows), and every node made is destroyed with the
+// tree, adopted ones too.
+TEST(TreeTest, MakesItsNodesInAnArenaThatGrowsAndDestroysThemWithTheTree) {
+  int destroyed = 0;
+  {
+    bt::Tree tree(std::make_shared<const bt::BlackboardLayout>(schema()), 1, 64);
+    auto& root = tree.make<bt::Composite>(Status::Failure, bt::Composite::Memory::Reactive);
+    root.reserveChildren(200);
+    for (int i = 0; i < 199; ++i) root.addChild(&tree.make<Counted>(destroyed));
+    root.addChild(&tree.adopt(std::make_unique<Counted>(destroyed)));
+    tree.setRoot(root);
+    EXPECT_EQ(tree.size(), 201u);
+    ASSERT_EQ(root.children().size(), 200u);
+    EXPECT_EQ(tree.tick(), Status::Success);
+    EXPECT_EQ(tree.blackboard().scalar(0), -1.0);  // the values, made before the nodes, are intact
+    EXPECT_EQ(tree.blackboard().vector(2), (Vec2{1, 2}));
+    EXPECT_EQ(destroyed, 0);
+  }
+  EXPECT_EQ(destroyed, 200);
+}
+
+// A child list added to without reserving grows in the arena and keeps its order.
+TEST(TreeTest, ChildListsGrowInTheArenaInOrder) {
+  int destroyed = 0;
+  bt::Tree tree(schema(), 1);
+  auto& root = tree.make<bt::Composite>(Status::Success, bt::Composite::Memory::Reactive);
+  std::vector<bt::Node*> kids;
+  for (int i = 0; i < 40; ++i) {
+    kids.push_back(&tree.make<Counted>(destroyed));
+    root.addChild(kids.back());
+  }
+  EXPECT_EQ(std::vector<bt::Node*>(root.children().begin(), root.children().end()), kids);
 }
 
 }  // namespace

@@ -110,9 +110,7 @@ TEST(ManifestTest, KindNames) {
 class ControlFactoryTest : public ::testing::Test {
  protected:
   bt::Node& make(const char* name, std::vector<nodes::Arg> args = {}) {
-    const nodes::BuildContext ctx{args, rng_};
-    made_.push_back(nodes::findNode(name)->make(ctx));
-    return *made_.back();
+    return nodes::findNode(name)->make(nodes::BuildContext{args, tree_});
   }
   test_support::ScriptedNode& child(const char* name, std::initializer_list<Status> script, Status rest) {
     kids_.push_back(std::make_unique<test_support::ScriptedNode>(name, log, script, rest));
@@ -121,9 +119,8 @@ class ControlFactoryTest : public ::testing::Test {
   test_support::EventLog log;
 
  private:
-  bt::Rng rng_{1};
-  std::vector<std::unique_ptr<bt::Node>> made_;
-  std::vector<std::unique_ptr<test_support::ScriptedNode>> kids_;
+  std::vector<std::unique_ptr<test_support::ScriptedNode>> kids_;  // before tree_: outlive its nodes
+  bt::Tree tree_{std::vector<bt::EntrySpec>{}, 1};
 };
 
 constexpr Status S = Status::Success;

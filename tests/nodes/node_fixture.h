@@ -19,7 +19,7 @@ namespace swarmbt::test_support {
 
 class RobotTree {
  public:
-  explicit RobotTree(std::uint64_t seed = 1) : tree_(nodes::robotBlackboardSchema(), seed) {}
+  explicit RobotTree(std::uint64_t seed = 1) : tree_(nodes::robotBlackboardLayout(), seed) {}
 
   /// Makes the node `name` with arguments as written in XML ("{vscr}", "-1", "64"); children
   /// are added with addChild.
@@ -29,8 +29,7 @@ class RobotTree {
     if (args.size() != spec->args.size()) throw std::invalid_argument("wrong arity for " + std::string(name));
     std::vector<nodes::Arg> resolved;
     for (std::size_t i = 0; i < args.size(); ++i) resolved.push_back(resolve(spec->args[i].type, args[i]));
-    const nodes::BuildContext ctx{resolved, tree_.rng()};
-    return tree_.adopt(spec->make(ctx));
+    return spec->make(nodes::BuildContext{resolved, tree_});
   }
   /// Makes a node and sets it as the root.
   bt::Node& root(std::string_view name, const std::vector<std::string>& args = {}) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bt/file_io.h"
+#include "nodes/robot_blackboard.h"
 #include "tests/xml/xml_test_util.h"
 #include "xml/element_path.h"
 
@@ -68,6 +69,19 @@ TEST(BuilderTest, BuildsTheExplorationTreeOfTheExamples) {
   EXPECT_EQ(tree->size(), 6u);
   EXPECT_EQ(tree->tick(), Status::Success);
   expectVec(tree->blackboard().vector(kVvote), {1, 0});
+}
+
+// Issue 14: every built tree's blackboard uses the one shared robot layout (no copy of the
+// schema per tree), and two trees' values stay apart.
+TEST(BuilderTest, BuiltTreesShareTheRobotBlackboardLayout) {
+  auto first = buildGood(bareTree(R"(<Movcs arg0="{sscr}" arg1="5"/>)"));
+  auto second = buildGood(bareTree("<Exploration/>"));
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(&first->blackboard().schema(), &nodes::robotBlackboardLayout()->schema());
+  EXPECT_EQ(&second->blackboard().schema(), &nodes::robotBlackboardLayout()->schema());
+  EXPECT_EQ(first->tick(), Status::Success);
+  EXPECT_EQ(first->blackboard().scalar(kSscr), 5.0);
+  EXPECT_EQ(second->blackboard().scalar(kSscr), 0.0);
 }
 
 TEST(BuilderTest, SubTreesAreInlinedAndShareTheRobotsBlackboard) {
