@@ -38,4 +38,15 @@ struct Vec2 {
   friend bool operator==(Vec2 a, Vec2 b) = default;
 };
 
+/// Whether v.length() < r (r > 0 and normal), decided exactly as std::hypot would decide it
+/// but mostly without calling it: x² + y² (relative error under 3e-16, lengths far from the
+/// range of under- or overflow aside, which fall on the same side either way) settles every
+/// case outside a band of a billionth around r²; only inside it, or for a NaN, is hypot asked.
+inline bool shorterThan(Vec2 v, double r) {
+  const double squared = v.x * v.x + v.y * v.y, r2 = r * r;
+  if (squared < r2 * (1.0 - 1e-9)) return true;
+  if (squared > r2 * (1.0 + 1e-9)) return false;
+  return v.length() < r;
+}
+
 }  // namespace swarmbt::bt

@@ -18,12 +18,12 @@ Ifsect::Ifsect(bt::VectorIn s1, double i, double j)
 
 bt::Status Ifsect::onTick() {
   const bt::Vec2 v = s1_.get();
-  const double length = v.length();
+  const bool short_ = bt::shorterThan(v, 0.1);
   bool ok;
   if (nearZero_)
-    ok = length < 0.1;
+    ok = short_;
   else
-    ok = length >= 0.1 && std::abs(bt::wrapAngle(v.angle() - centre_)) < halfWidth_;
+    ok = !short_ && std::abs(bt::wrapAngle(v.angle() - centre_)) < halfWidth_;
   return ok ? bt::Status::Success : bt::Status::Failure;
 }
 

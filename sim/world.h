@@ -159,6 +159,8 @@ class World {
     int point = -1;  // lifting point of the flooded agreement it votes for (kept while carrying)
     bool inFlight = false;  // disabled in Box2D and moved by stepFreeBody (world_free_flight.cpp)
     FreeBody flight;        // its centre and velocity while in flight
+    bool headingKnown = false;           // heading_rad and fromHeading are of the velocity whose
+    std::uint64_t headingVelocity = 0;   // b2Vec2 bits these are (sense: computed once per velocity)
   };
   struct Load {
     LoadState state;

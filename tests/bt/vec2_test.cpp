@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace swarmbt {
@@ -114,6 +115,42 @@ TEST(Vec2Test, ArithmeticIsCartesian) {
   EXPECT_NEAR(s.angle(), kPi / 4, kTol);
   EXPECT_TRUE((Vec2{1, 2}) == (Vec2{1, 2}));
   EXPECT_FALSE((Vec2{1, 2}) == (Vec2{1, 3}));
+}
+
+// shorterThan decides |v| < r as std::hypot does: on vectors a few ulps either side of the
+// circle of radius 0.1 (Ifsect's threshold) in every direction, at the extremes of the doubles,
+// and for non-finite components.
+TEST(Vec2Test, ShorterThanDecidesAsHypotDoes) {
+  const double r = 0.1;
+  int checked = 0, inside = 0;
+  const auto expectSame = [&](Vec2 v) {
+    const bool expected = std::hypot(v.x, v.y) < r;
+    EXPECT_EQ(bt::shorterThan(v, r), expected) << v.x << ", " << v.y;
+    ++checked;
+    inside += expected;
+  };
+  for (int k = 0; k < 3600; ++k) {
+    const double a = 2 * kPi * k / 3600;
+    Vec2 v{r * std::cos(a), r * std::sin(a)};
+    for (int step = 0; step < 6; ++step) {  // walk outwards over the boundary, ulp by ulp
+      expectSame(v);
+      v = {std::nextafter(v.x, 2 * v.x), std::nextafter(v.y, 2 * v.y)};
+    }
+    Vec2 w{r * std::cos(a), r * std::sin(a)};
+    for (int step = 0; step < 6; ++step) {  // and inwards
+      w = {std::nextafter(w.x, 0.0), std::nextafter(w.y, 0.0)};
+      expectSame(w);
+    }
+    expectSame({0.5 * std::cos(a), 0.5 * std::sin(a)});
+    expectSame({0.09 * std::cos(a), 0.09 * std::sin(a)});
+  }
+  EXPECT_GT(inside, 3600);            // both sides are covered
+  EXPECT_LT(inside, checked - 3600);
+  const double big = std::numeric_limits<double>::max(), tiny = std::numeric_limits<double>::denorm_min();
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Vec2 v : {Vec2{big, big}, Vec2{-big, 0}, Vec2{tiny, tiny}, Vec2{0, 0}, Vec2{-0.0, 0.0}, Vec2{1e-160, 1e-160},
+                       Vec2{1e160, 0}, Vec2{inf, 0}, Vec2{0, -inf}, Vec2{nan, 0}, Vec2{0, nan}, Vec2{inf, nan}})
+    expectSame(v);
 }
 
 }  // namespace
