@@ -216,6 +216,8 @@ void swarmSecond(benchmark::State& state, bool spread, bool freeFlight = false) 
     state.PauseTiming();
     times += world->stageTimes();
     world.reset();
+    exploreTrees.clear();  // untimed: not at the end of the loop body, after ResumeTiming
+    controlTrees.clear();
     ++seed;
     state.ResumeTiming();
   }
