@@ -145,22 +145,25 @@ class World {
   const StageTimes& stageTimes() const { return times_; }
 
  private:
+  // Fields in the order the stages use them: a pass over all robots (physics, act, the
+  // messages) touches only the first cache lines of each; percept and the sensor geometry
+  // follow (sensing, control), the ray directions last (only when a ray is cast).
   struct Robot {
     RobotState state;
-    Percept percept;
     b2Body* body = nullptr;
     b2Fixture* fixture = nullptr;
-    std::array<bt::Vec2, kProxSensors> sensorDirection{};  // unit vectors, global frame
-    std::array<bt::Vec2, 4> cameraCorner{};                // offsets of the camera square, global frame
+    bool inFlight = false;  // disabled in Box2D and moved by stepFreeBody (world_free_flight.cpp)
+    FreeBody flight;        // its centre and velocity while in flight
     Rotation toBody;                                        // global -> body frame (by −θ)
     Rotation fromHeading;                                   // heading frame -> global (by ϕ)
     int multiplicity = 0;                                   // m of the load seen
     int messageLoad = 0;                                    // l of the last broadcast message
     int point = -1;  // lifting point of the flooded agreement it votes for (kept while carrying)
-    bool inFlight = false;  // disabled in Box2D and moved by stepFreeBody (world_free_flight.cpp)
-    FreeBody flight;        // its centre and velocity while in flight
     bool headingKnown = false;           // heading_rad and fromHeading are of the velocity whose
     std::uint64_t headingVelocity = 0;   // b2Vec2 bits these are (sense: computed once per velocity)
+    Percept percept;
+    std::array<bt::Vec2, 4> cameraCorner{};                // offsets of the camera square, global frame
+    std::array<bt::Vec2, kProxSensors> sensorDirection{};  // unit vectors, global frame
   };
   struct Load {
     LoadState state;
@@ -229,7 +232,6 @@ class World {
   bool freeFlight_ = false;          // Scenario::direct_free_robots
   long sensedAt_ = -1;               // steps_ at the latest sense(): near_ is of the present poses
   FreeFlightCounts flightCounts_;
-  std::vector<b2Vec2> flightForce_;  // per robot, this physics step (scratch)
   long steps_ = 0;        // control steps done (physics() counts them)
   long scoreStart_ = 0;   // steps_ when the scoring began
   bool scoring_ = false;

@@ -70,25 +70,23 @@ void World::chooseFreeRobots() {
 void World::physicsWithFreeFlight() {
   chooseFreeRobots();
   const float h = static_cast<float>(kPhysicsStep_s);
-  flightForce_.resize(robots_.size());
+  // A flying robot touches nothing and draws its own motor noise, so its three steps are done
+  // at once, in one pass over the swarm; they are the very steps it would have made between
+  // Box2D's (the same forces from the same velocities, the same draws in the same order).
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    Robot& r = robots_[i];
+    if (!r.inFlight) continue;
+    const float invMass = 1.0f / r.body->GetMass();
+    for (int sub = 0; sub < kPhysicsStepsPerControl; ++sub) stepFreeBody(r.flight, toB2(motorForce(i)), h, invMass);
+    r.body->SetTransform(r.flight.position, r.body->GetAngle());  // for the ray casts (no proxy to move)
+    ++flightCounts_.robot_steps;
+  }
   for (int sub = 0; sub < kPhysicsStepsPerControl; ++sub) {
-    for (std::size_t i = 0; i < robots_.size(); ++i) {  // as World::physics, noise drawn in the same order
-      const b2Vec2 force = toB2(motorForce(i));
-      if (robots_[i].inFlight)
-        flightForce_[i] = force;
-      else
-        robots_[i].body->ApplyForceToCenter(force, true);
-    }
-    world_->Step(h, kVelocityIterations, kPositionIterations);
     for (std::size_t i = 0; i < robots_.size(); ++i)
-      if (robots_[i].inFlight) stepFreeBody(robots_[i].flight, flightForce_[i], h, 1.0f / robots_[i].body->GetMass());
+      if (!robots_[i].inFlight) robots_[i].body->ApplyForceToCenter(toB2(motorForce(i)), true);
+    world_->Step(h, kVelocityIterations, kPositionIterations);
   }
   ++steps_;
-  for (Robot& r : robots_)
-    if (r.inFlight) {
-      r.body->SetTransform(r.flight.position, r.body->GetAngle());  // for the ray casts (no proxy to move)
-      ++flightCounts_.robot_steps;
-    }
   readPoses();
 }
 
