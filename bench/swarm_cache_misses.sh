@@ -17,7 +17,7 @@ count() {  # N ITERATIONS
   # Events: Ir Dr Dw I1mr D1mr D1mw ILmr DLmr DLmw (130 control steps per iteration)
   grep -o 'Collected : [0-9 ]*' "$work/$1.log" | awk -v n="$1" -v k="$2" '{
     steps = n * k * 130
-    printf "%5d robots: %6.0f instructions, %5.1f L1d misses, %5.2f L3 misses per robot and control step\n",
+    printf "%5d robots: %6.0f instructions, %5.1f L1d misses, %5.3f L3 misses per robot and control step\n",
            n, $3 / steps, ($7 + $8) / steps, ($10 + $11) / steps }'
 }
 count 16 256 > "$work/s16" &
