@@ -66,7 +66,8 @@ bt::Json traceData(const Trace& trace, const std::vector<std::size_t>& kept) {
   data["loadFillOpacity"] = bt::Json::array();
   for (const double o : kLoadFillOpacity) data["loadFillOpacity"].push_back(rounded(o, 2));
   bt::Json times = bt::Json::array(), control = bt::Json::array(), robots = bt::Json::array(),
-           loads = bt::Json::array();
+           loads = bt::Json::array(), failed = bt::Json::array(), deliveries = bt::Json::array();
+  const bool listsFailures = trace.listsFailures();
   for (const std::size_t k : kept) {
     const TraceStep& step = trace.steps[k];
     times.push_back(rounded(step.t_s, 4));
@@ -88,11 +89,23 @@ bt::Json traceData(const Trace& trace, const std::vector<std::size_t>& kept) {
       l.push_back(static_cast<int>(load.state));
     }
     loads.push_back(std::move(l));
+    if (listsFailures) {
+      bt::Json f = bt::Json::array();
+      for (std::size_t i = 0; i < step.robots.size(); ++i)
+        if (step.robots[i].failed) f.push_back(i);
+      failed.push_back(std::move(f));
+    }
+    if (h.continuous) deliveries.push_back(deliveriesAt(step));
   }
   data["t"] = std::move(times);
   data["control"] = std::move(control);
   data["R"] = std::move(robots);
   data["L"] = std::move(loads);
+  if (listsFailures) {
+    data["failedFill"] = std::string(kFailedFill);
+    data["F"] = std::move(failed);  // per step: the failed robots' indices
+  }
+  if (h.continuous) data["N"] = std::move(deliveries);  // per step: all deliveries so far
   return data;
 }
 

@@ -25,8 +25,9 @@ std::string svgDegrees(double angle_rad) { return px(-roundTo(angle_rad, 3) * 18
 
 void robotAttributes(const RobotSample& r, std::string& circle, std::string& label_fill) {
   const std::string_view stroke = groupColour(r.group);
-  circle = "fill=\"" + std::string(r.platform ? stroke : "#ffffff") + "\" stroke=\"" + std::string(stroke) + "\"";
-  label_fill = r.platform ? "#ffffff" : "#000000";
+  const std::string_view fill = r.failed ? kFailedFill : r.platform ? stroke : "#ffffff";
+  circle = "fill=\"" + std::string(fill) + "\" stroke=\"" + std::string(stroke) + "\"";
+  label_fill = (r.failed || r.platform) ? "#ffffff" : "#000000";
 }
 
 void drawRobot(std::string& out, const SceneLayout& L, double radius_px, std::size_t index, const RobotSample& r) {
@@ -105,6 +106,12 @@ void drawLegend(std::string& out, const Trace& trace, const SceneLayout& L) {
          "\" stroke-width=\"2\"/><text x=\"" + cx + "\" y=\"" + px(y + 4) +
          "\" text-anchor=\"middle\" font-size=\"11\" font-weight=\"bold\" fill=\"#ffffff\">1</text>\n";
   text(y, "robot in group 1, platform up");
+  if (trace.listsFailures()) {
+    y += 28;
+    out += "<circle cx=\"" + cx + "\" cy=\"" + px(y) + "\" r=\"" + px(radius_px) + "\" fill=\"" + std::string(kFailedFill) +
+           "\" stroke=\"" + std::string(kUngroupedColour) + "\" stroke-width=\"2\"/>\n";
+    text(y, "robot, failed");
+  }
   y += 20;
   text(y, "line: heading; number: group id", " fill=\"#444444\"");
   y += 16;
@@ -141,7 +148,8 @@ void drawLegend(std::string& out, const Trace& trace, const SceneLayout& L) {
            " (normalised " + formatNumber(s.normalised, 3) + ")</text>\n";
     y += 16;
     out += "<text x=\"" + px(x) + "\" y=\"" + px(y) + "\" font-size=\"12\">loads lifted " + std::to_string(s.lifted) +
-           ", delivered " + std::to_string(s.delivered) + "</text>\n";
+           ", delivered " + std::to_string(s.delivered) +
+           (s.deliveries >= 0 ? ", deliveries " + std::to_string(s.deliveries) : std::string()) + "</text>\n";
   }
   out += "</g>\n";
 }
@@ -172,10 +180,21 @@ std::string_view groupColour(int id) {
   return kGroupPalette[static_cast<std::size_t>(id - 1) % kGroupPalette.size()];
 }
 
-std::string timeLabel(const TraceStep& step) {
+std::string timeLabel(const TraceStep& step, bool continuous) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "t = %.1f s (%s)", roundTo(step.t_s, 1), step.control ? "control" : "explore");
-  return buffer;
+  std::string label = buffer;
+  if (continuous) {
+    const int n = deliveriesAt(step);
+    label += ", " + std::to_string(n) + (n == 1 ? " delivery" : " deliveries");
+  }
+  return label;
+}
+
+int deliveriesAt(const TraceStep& step) {
+  int n = 0;
+  for (const LoadSample& l : step.loads) n += l.deliveries;
+  return n;
 }
 
 std::string statusLine(const Trace& trace) {
@@ -205,7 +224,7 @@ std::string sceneSvg(const Trace& trace, std::size_t step_index, bool standalone
   out += "<text x=\"" + px(L.arena_left_px) + "\" y=\"22\" font-size=\"14\" font-weight=\"bold\">" + xmlEscape(title) +
          "</text>\n";
   out += "<text id=\"time\" x=\"" + px(L.arena_left_px + L.arena_width_px) +
-         "\" y=\"22\" font-size=\"14\" text-anchor=\"end\">" + timeLabel(step) + "</text>\n";
+         "\" y=\"22\" font-size=\"14\" text-anchor=\"end\">" + timeLabel(step, h.continuous) + "</text>\n";
 
   // The nest region: circles of r_nest around the markers, drawn as one translucent shape
   // (group opacity, so overlaps do not darken) and clipped to the arena.

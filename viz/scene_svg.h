@@ -31,6 +31,8 @@ inline constexpr std::array<std::string_view, 9> kGroupPalette = {
     "#1f77b4", "#ff7f0e", "#9467bd", "#d62728", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#2ca02c"};
 /// Outline of a robot in no group (g = 0).
 inline constexpr std::string_view kUngroupedColour = "#555555";
+/// Fill of a failed robot (a scenario with <Failures>, docs/noise.md), whatever its platform.
+inline constexpr std::string_view kFailedFill = "#9e9e9e";
 /// Fill opacity of a load's body by state: resting, carried, delivered.
 inline constexpr std::array<double, 3> kLoadFillOpacity = {0.25, 0.6, 0.0};
 
@@ -38,14 +40,18 @@ inline constexpr std::array<double, 3> kLoadFillOpacity = {0.25, 0.6, 0.0};
 std::string_view groupColour(int id);
 
 /// One frame of the run as SVG: arena walls, nest region and markers, every load (outline,
-/// lifting points, id, state) and robot (heading, platform state, group id), the time and a
-/// legend. `standalone` gives a complete .svg file (XML declaration, xmlns); otherwise an
+/// lifting points, id, state) and robot (heading, platform state, group id, failed), the time
+/// (in the continuous task with the deliveries so far) and a legend (with the failed robot's
+/// look only when the trace lists failures). `standalone` gives a complete .svg file (XML declaration, xmlns); otherwise an
 /// <svg> element for inline use in HTML. Elements the replay page animates carry ids:
 /// robot-I (I from 0), load-ID, and the time text "time".
 std::string sceneSvg(const Trace& trace, std::size_t step_index, bool standalone);
 
-/// "t = 50.0 s (control)": the time line of a frame.
-std::string timeLabel(const TraceStep& step);
+/// "t = 50.0 s (control)": the time line of a frame; in the continuous task (`continuous`)
+/// with the deliveries of all loads so far: "t = 50.0 s (control), 2 deliveries".
+std::string timeLabel(const TraceStep& step, bool continuous = false);
+/// The deliveries of all loads so far at a step (the continuous task).
+int deliveriesAt(const TraceStep& step);
 
 /// "16 robots, 3 loads, 130.0 s": the status line of the replay page.
 std::string statusLine(const Trace& trace);

@@ -142,6 +142,10 @@ TraceHeader readHeader(const Json& line) {
   if (!(h.control_period_s > 0)) throw LineError{"control_period", "must be > 0"};
   h.t_explore_s = optionalNumber(line, "t_explore", 0.0);
   h.t_sim_s = optionalNumber(line, "t_sim", 0.0);
+  if (const Json* c = find(line, "continuous")) {
+    if (!c->is_boolean()) throw LineError{"continuous", "expected true or false"};
+    h.continuous = c->get<bool>();
+  }
   return h;
 }
 
@@ -193,7 +197,24 @@ TraceStep readStep(const Json& line, const TraceHeader& header) {
     l.y_m = number(f[1], path + "[1]");
     l.angle_rad = number(f[2], path + "[2]");
     l.state = static_cast<LoadState>(integer(f[3], path + "[3]", 0, 2));
+    if (f.size() > 4) l.deliveries = integer(f[4], path + "[4]", 0, 100000000);
     step.loads.push_back(l);
+  }
+
+  if (const Json* failed = find(line, "failed")) {
+    const Json& list = array(*failed, "failed");
+    int previous = -1;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const std::string path = "failed[" + std::to_string(k) + "]";
+      const int i = integer(list[k], path, 0, 100000);
+      if (i >= header.robots)
+        throw LineError{path, "robot " + std::to_string(i) + " does not exist (the header says " +
+                                  std::to_string(header.robots) + " robots)"};
+      if (i <= previous) throw LineError{path, "the indices must ascend"};
+      previous = i;
+      step.robots[static_cast<std::size_t>(i)].failed = true;
+    }
+    step.lists_failed = true;
   }
   return step;
 }
@@ -204,6 +225,7 @@ TraceSummary readSummary(const Json& line) {
   s.normalised = optionalNumber(line, "normalised", 0.0);
   if (const Json* v = find(line, "lifted")) s.lifted = integer(*v, "lifted", 0, 1000000);
   if (const Json* v = find(line, "delivered")) s.delivered = integer(*v, "delivered", 0, 1000000);
+  if (const Json* v = find(line, "deliveries")) s.deliveries = integer(*v, "deliveries", 0, 100000000);
   return s;
 }
 

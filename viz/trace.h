@@ -34,6 +34,7 @@ struct TraceHeader {
   double control_period_s = 0.1;
   double t_explore_s = 0;
   double t_sim_s = 0;
+  bool continuous = false;  ///< the continuous task: loads count their deliveries
 };
 
 /// One robot in one step line.
@@ -45,6 +46,7 @@ struct RobotSample {
   int group = 0;           ///< group id g
   int load_seen = 0;       ///< l; 0 when the step line gives none
   double pvote = 0, vvote_r = 0, vvote_a_rad = 0;
+  bool failed = false;     ///< listed in the step's `failed` (a scenario with <Failures>)
 };
 
 enum class LoadState { Resting = 0, Carried = 1, Delivered = 2 };
@@ -54,6 +56,7 @@ struct LoadSample {
   double x_m = 0, y_m = 0;
   double angle_rad = 0;
   LoadState state = LoadState::Resting;
+  int deliveries = 0;  ///< deliveries so far (the continuous task; else 0)
 };
 
 /// One control step.
@@ -62,6 +65,7 @@ struct TraceStep {
   bool control = false;  ///< phase "control" (true) or "explore" (false)
   std::vector<RobotSample> robots;
   std::vector<LoadSample> loads;
+  bool lists_failed = false;  ///< the step line has a `failed` list (a scenario with <Failures>)
 };
 
 /// The summary line.
@@ -70,6 +74,7 @@ struct TraceSummary {
   double normalised = 0;
   int lifted = 0;
   int delivered = 0;
+  int deliveries = -1;  ///< all deliveries (the continuous task), or −1 when the line has none
 };
 
 /// A whole run as read from a `swarmbt simulate --trace` file.
@@ -80,6 +85,12 @@ struct Trace {
 
   /// Time of the last step, seconds (0 for no steps).
   double duration_s() const { return steps.empty() ? 0.0 : steps.back().t_s; }
+  /// Whether the step lines list failed robots (the run's scenario has <Failures>).
+  bool listsFailures() const {
+    for (const TraceStep& step : steps)
+      if (step.lists_failed) return true;
+    return false;
+  }
 };
 
 /// Parses the text of a trace. `file` names it in diagnostics. Every problem gives a

@@ -160,6 +160,56 @@ TEST(ReplayBrowser, PlayButtonAdvancesTheReplay) {
             attribute(tagWithId(testing::readText(html), "robot-0"), "transform"));
 }
 
+// The replay pages of two simulated runs: the shipped failures scenario (two robots stop for
+// good at random times; the run of seed 1 ends with the third delivery at 62.5 s, after the
+// first failure) and the continuous task (loads come back after each delivery). At the last step every
+// robot and the time line look as `swarmbt snapshot` draws them: the failed robots grey, the
+// deliveries counted.
+TEST(ReplayBrowser, FailedRobotsAndDeliveriesAreDrawnAsTheSnapshotDrawsThem) {
+  const std::string chromium = findChromium();
+  if (chromium.empty())
+    GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the replay page was NOT checked in a "
+                    "browser";
+  testing::TempDir dir("failures");
+  const std::string exe = shellQuote(SWARMBT_EXE);
+  const std::string tree = shellQuote(std::string(SWARMBT_SOURCE_DIR) + "/examples/controllers/transport.xml");
+  for (const char* name : {"failures", "continuous"}) {
+    const std::string scenario = shellQuote(std::string(SWARMBT_SOURCE_DIR) + "/examples/scenarios/" + name + ".xml");
+    const std::string trace_path = dir.file(std::string(name) + ".trace"), html = dir.file(std::string(name) + ".html"),
+                      svg = dir.file(std::string(name) + ".svg");
+    const testing::RunResult sim = testing::runCommand(exe + " simulate " + tree + " --scenario " + scenario + " --trace " +
+                                                       shellQuote(trace_path) + " --replay " + shellQuote(html));
+    ASSERT_EQ(sim.exit_code, 0) << sim.output;
+    ASSERT_EQ(testing::runCommand(exe + " snapshot " + shellQuote(trace_path) + " -o " + shellQuote(svg)).exit_code, 0);
+    bt::Diagnostics diagnostics;
+    const auto trace = readTrace(trace_path, diagnostics);
+    ASSERT_TRUE(trace.has_value()) << bt::formatAll(diagnostics);
+    const TraceStep& last = trace->steps.back();
+
+    const std::string end = dumpDom(chromium, "file://" + html + "#t=100000", dir);
+    EXPECT_EQ(attribute(firstTag(end, "body"), "data-ready"), "1") << end.substr(0, 2000);
+    const std::string snapshot = testing::readText(svg);
+    int failed = 0;
+    for (std::size_t i = 0; i < last.robots.size(); ++i) {
+      const int r = static_cast<int>(i);
+      EXPECT_EQ(robotLook(end, r), robotLook(snapshot, r)) << name << " robot " << i;
+      EXPECT_EQ(robotLook(end, r).find("fill #9e9e9e") != std::string::npos, last.robots[i].failed) << robotLook(end, r);
+      failed += last.robots[i].failed;
+    }
+    EXPECT_EQ(firstText(end, "text id=\"time\""), firstText(snapshot, "text id=\"time\""));
+    EXPECT_EQ(firstText(end, "span id=\"clock\""), firstText(snapshot, "text id=\"time\""));
+    if (std::string(name) == "failures") {
+      EXPECT_EQ(failed, 1) << "of the 2 robots that fail, one fails before the last delivery (62.5 s)";
+      EXPECT_EQ(firstText(end, "span id=\"clock\""), "t = 62.5 s (control)");
+    } else {
+      EXPECT_EQ(failed, 0);
+      const int n = deliveriesAt(last);
+      EXPECT_GT(n, 0);
+      EXPECT_EQ(firstText(end, "span id=\"clock\""), "t = 610.0 s (control), " + std::to_string(n) + " deliveries");
+    }
+  }
+}
+
 // Issue 14: the replay page of a simulated 1,024-robot run (the shipped swarm1024 scenario,
 // shortened to 45 s) opens and plays. Its 450 steps x 1,024 robots are more than
 // kReplayMaxRobotSteps, so the page keeps every second step (and the last).

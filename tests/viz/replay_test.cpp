@@ -98,6 +98,29 @@ TEST(ReplayPage, EmbedsTheTraceRoundedToMillimetres) {
   }
 }
 
+// The page gets the failed robots of each step (D.F) only from a trace that lists failures,
+// and the deliveries so far (D.N) only in the continuous task.
+TEST(ReplayPage, EmbedsFailedRobotsAndDeliveriesOnlyWhenTheTraceHasThem) {
+  Trace trace = load();
+  const bt::Json plain = embeddedData(replayHtml(trace, "run.trace"));
+  EXPECT_FALSE(plain.contains("F"));
+  EXPECT_FALSE(plain.contains("N"));
+  EXPECT_FALSE(plain.contains("failedFill"));
+  for (TraceStep& step : trace.steps) step.lists_failed = true;
+  trace.steps[50].robots[1].failed = trace.steps[50].robots[3].failed = true;
+  trace.header.continuous = true;
+  trace.steps[50].loads[0].deliveries = 2;
+  trace.steps[50].loads[1].deliveries = 1;
+  const bt::Json data = embeddedData(replayHtml(trace, "run.trace"));
+  ASSERT_TRUE(data.contains("F") && data.contains("N"));
+  EXPECT_EQ(data["failedFill"], "#9e9e9e");
+  ASSERT_EQ(data["F"].size(), trace.steps.size());
+  EXPECT_EQ(data["F"][50], bt::Json::parse("[1,3]"));
+  EXPECT_EQ(data["F"][49], bt::Json::array());
+  EXPECT_EQ(data["N"][50], 3);
+  EXPECT_EQ(data["N"][49], 0);
+}
+
 TEST(ReplayPage, EmbedsTheLayoutExactly) {
   // An arena of 7.1234 m: 84.23... px per metre and an origin with many decimals; the page must
   // compute its pixels from the very same numbers as sceneSvg().

@@ -162,6 +162,35 @@ TEST(SceneSvg, HasTitleLegendAndSummaryAndIsWellFormed) {
   EXPECT_EQ(inline_svg.find("xmlns"), std::string::npos);
 }
 
+// A failed robot is grey, with a white label, whatever its platform; the legend shows that look
+// only for a trace that lists failures. The continuous task's time line counts the deliveries.
+TEST(SceneSvg, DrawsFailedRobotsAndCountsDeliveries) {
+  Trace trace = minimal();
+  EXPECT_EQ(sceneSvg(trace, 1, true).find("robot, failed"), std::string::npos);
+  trace.steps[1].lists_failed = true;
+  trace.steps[1].robots[0].failed = true;  // platform up, group 1
+  trace.steps[1].robots[1].failed = true;  // platform down, group 1
+  const std::string svg = sceneSvg(trace, 1, true);
+  for (const char* id : {"robot-0", "robot-1"}) {
+    const std::string r = groupWithId(svg, id);
+    EXPECT_EQ(attribute(firstTag(r, "circle"), "fill"), "#9e9e9e") << id;
+    EXPECT_EQ(attribute(firstTag(r, "circle"), "stroke"), "#1f77b4") << id;
+    EXPECT_EQ(attribute(firstTag(r, "text"), "fill"), "#ffffff") << id;
+    EXPECT_EQ(firstText(r, "text"), "1") << id;
+  }
+  EXPECT_NE(svg.find(">robot, failed</text>"), std::string::npos);
+  EXPECT_EQ(firstText(svg, "text id=\"time\""), "t = 0.2 s (control)");
+
+  trace.header.continuous = true;
+  trace.steps[1].loads[0].deliveries = 1;
+  EXPECT_EQ(firstText(sceneSvg(trace, 1, true), "text id=\"time\""), "t = 0.2 s (control), 1 delivery");
+  trace.steps[1].loads[0].deliveries = 4;
+  EXPECT_EQ(firstText(sceneSvg(trace, 1, true), "text id=\"time\""), "t = 0.2 s (control), 4 deliveries");
+  EXPECT_EQ(firstText(sceneSvg(trace, 0, true), "text id=\"time\""), "t = 0.1 s (explore), 0 deliveries");
+  trace.summary->deliveries = 4;
+  EXPECT_NE(sceneSvg(trace, 1, true).find("loads lifted 1, delivered 0, deliveries 4</text>"), std::string::npos);
+}
+
 TEST(SceneSvg, StatusLineCountsRobotsLoadsAndSeconds) {
   EXPECT_EQ(statusLine(minimal()), "2 robots, 1 load, 0.2 s");
   EXPECT_EQ(statusLine(load(testing::fixtureTrace({.robots = 16, .loads = 3, .duration_s = 130, .t_explore_s = 10}))),

@@ -146,6 +146,67 @@ TEST(TraceReader, ExplainsWhatIsWrongInAStepLine) {
             "t.trace:2: robots: missing");
 }
 
+/// The fixture's header with `"continuous":true` added, as a continuous-task run writes it.
+std::string continuousHeaderLine() {
+  std::string h = headerLine();
+  h.insert(h.rfind('}'), ",\"continuous\":true");
+  return h;
+}
+
+// A scenario with <Failures> lists the failed robots in every step; the continuous task adds the
+// deliveries to every load and to the summary (docs/trace-format.md).
+TEST(TraceReader, ReadsFailedRobotsAndDeliveries) {
+  const std::string text = continuousHeaderLine() +
+                           "{\"type\":\"step\",\"t\":0.1,\"phase\":\"control\",\"robots\":[[0,0,0,0,0,0],[1,1,0,0,1,2],"
+                           "[2,2,0,0,0,0],[3,3,0,0,0,0]],\"loads\":[[0,0,0,0,3],[1,1,0,1,0]],\"failed\":[1,3]}\n"
+                           "{\"type\":\"summary\",\"fitness\":1,\"lifted\":2,\"delivered\":1,\"deliveries\":3}\n";
+  bt::Diagnostics diagnostics;
+  const auto trace = parseTrace(text, "t.trace", diagnostics);
+  ASSERT_TRUE(trace.has_value()) << bt::formatAll(diagnostics);
+  EXPECT_TRUE(trace->header.continuous);
+  const TraceStep& step = trace->steps[0];
+  EXPECT_TRUE(step.lists_failed);
+  EXPECT_TRUE(trace->listsFailures());
+  EXPECT_FALSE(step.robots[0].failed);
+  EXPECT_TRUE(step.robots[1].failed);
+  EXPECT_FALSE(step.robots[2].failed);
+  EXPECT_TRUE(step.robots[3].failed);
+  EXPECT_EQ(step.loads[0].deliveries, 3);
+  EXPECT_EQ(step.loads[1].deliveries, 0);
+  ASSERT_TRUE(trace->summary.has_value());
+  EXPECT_EQ(trace->summary->deliveries, 3);
+
+  // Without them: nothing failed, no deliveries, not continuous.
+  const auto plain = parseTrace(testing::fixtureTrace(), "fixture.trace", diagnostics);
+  ASSERT_TRUE(plain.has_value()) << bt::formatAll(diagnostics);
+  EXPECT_FALSE(plain->header.continuous);
+  EXPECT_FALSE(plain->listsFailures());
+  EXPECT_FALSE(plain->steps[0].robots[0].failed);
+  EXPECT_EQ(plain->steps[0].loads[0].deliveries, 0);
+  EXPECT_EQ(plain->summary->deliveries, -1);
+}
+
+TEST(TraceReader, ExplainsWhatIsWrongWithFailedRobotsAndDeliveries) {
+  const std::string h = headerLine();
+  auto step = [](const std::string& loads, const std::string& failed) {
+    return "{\"type\":\"step\",\"t\":0.1,\"phase\":\"control\",\"robots\":[[0,0,0,0,0,0],[0,0,0,0,0,0],"
+           "[0,0,0,0,0,0],[0,0,0,0,0,0]],\"loads\":" + loads + failed + "}\n";
+  };
+  const std::string loads2 = "[[0,0,0,0],[0,0,0,0]]";
+  EXPECT_EQ(firstError(h + step(loads2, ",\"failed\":[4]")),
+            "t.trace:2: failed[0]: robot 4 does not exist (the header says 4 robots)");
+  EXPECT_EQ(firstError(h + step(loads2, ",\"failed\":[2,1]")), "t.trace:2: failed[1]: the indices must ascend");
+  EXPECT_EQ(firstError(h + step(loads2, ",\"failed\":[1,1]")), "t.trace:2: failed[1]: the indices must ascend");
+  EXPECT_EQ(firstError(h + step(loads2, ",\"failed\":[-1]")),
+            "t.trace:2: failed[0]: expected a whole number in [0, 100000], got -1");
+  EXPECT_EQ(firstError(h + step(loads2, ",\"failed\":3")), "t.trace:2: failed: expected an array, got a number");
+  EXPECT_EQ(firstError(h + step("[[0,0,0,0,-2],[0,0,0,0]]", "")),
+            "t.trace:2: loads[0][4]: expected a whole number in [0, 100000000], got -2");
+  std::string header = headerLine();
+  header.insert(header.rfind('}'), ",\"continuous\":\"yes\"");
+  EXPECT_EQ(firstError(header), "t.trace:1: continuous: expected true or false");
+}
+
 TEST(TraceReader, ExplainsWhatIsWrongInTheHeader) {
   EXPECT_EQ(firstError(""), "t.trace: empty trace: expected a header line");
   EXPECT_EQ(firstError("\n\n"), "t.trace: empty trace: expected a header line");
