@@ -12,6 +12,7 @@
 
 #include "app/command.h"
 #include "app/limit_options.h"
+#include "app/mpi_farm.h"
 
 namespace swarmbt::app {
 
@@ -45,6 +46,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // Under an MPI launcher every rank parses the same command line: rank 0 alone says what is
+    // wrong (or prints the help), the others only exit with the same status.
+    if (launcherRank() > 0) return e.get_exit_code() == 0 ? 0 : 1;
     return app.exit(e) == 0 ? 0 : 1;  // prints help or "error: ..."; every usage error is status 1
   }
   swarmbt::bt::setLimits(limits);

@@ -14,6 +14,9 @@ namespace swarmbt::app {
 /// Whether this process was started as a rank of an MPI job (mpirun, srun): the launchers'
 /// environment variables say so. Defined with and without MPI support.
 bool launchedByMpi();
+/// The rank the launcher gave this process (OMPI_COMM_WORLD_RANK, PMI_RANK or PMIX_RANK), or
+/// −1 when it was not started by one (or the variable is not a rank).
+int launcherRank();
 /// Whether this swarmbt was built with MPI.
 bool builtWithMpi();
 

@@ -13,6 +13,16 @@ bool launchedByMpi() {
   return false;
 }
 
+int launcherRank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"})
+    if (const char* value = std::getenv(name)) {
+      char* end = nullptr;
+      const long rank = std::strtol(value, &end, 10);
+      return (end != value && *end == '\0' && rank >= 0 && rank < 1'000'000) ? static_cast<int>(rank) : -1;
+    }
+  return -1;
+}
+
 bool builtWithMpi() {
 #ifdef SWARMBT_WITH_MPI
   return true;

@@ -185,6 +185,28 @@ std::string output(const std::vector<std::string>& args) {
   return out;
 }
 
+// Every rank parses the same command line; only rank 0 reports a mistake in it (or prints the
+// help), and the job fails (or succeeds) as one process would.
+TEST(MpiCommandLine, RankZeroAloneReportsABadCommandLine) {
+  const fs::path dir = freshDir("mpi_usage");
+  const fs::path err = dir / "err.txt";
+  EXPECT_NE(run(mpirun(3) + std::vector<std::string>{"evolve", "--config", kTiny}, err), 0);
+  const std::string text = readFile(err);
+  std::size_t count = 0;
+  for (std::size_t at = text.find("--out is required"); at != std::string::npos; at = text.find("--out is required", at + 1))
+    ++count;
+  EXPECT_EQ(count, 1u) << text;
+  const fs::path help = dir / "help.txt";
+  std::vector<std::string> helpCommand = mpirun(2) + std::vector<std::string>{"evolve", "--help"};
+  std::string command;
+  for (const auto& a : helpCommand) command += "'" + a + "' ";
+  command += ">'" + help.string() + "' 2>/dev/null";
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string usage = readFile(help);
+  EXPECT_NE(usage.find("--generations"), std::string::npos) << usage;
+  EXPECT_EQ(usage.find("Usage"), usage.rfind("Usage")) << "the help, once";
+}
+
 TEST(MpiSimulate, RanksGiveTheOneProcessResultsByteForByte) {
   const std::string tree = std::string(SWARMBT_SOURCE_DIR) + "/examples/controllers/transport.xml";
   const std::string mixed = std::string(SWARMBT_SOURCE_DIR) + "/examples/scenarios/mixed.xml";
