@@ -47,8 +47,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // Under an MPI launcher every rank parses the same command line: rank 0 alone says what is
-    // wrong (or prints the help), the others only exit with the same status.
-    if (launcherRank() > 0) return e.get_exit_code() == 0 ? 0 : 1;
+    // wrong (or prints the help) and fails the job; the others leave quietly with status 0, for
+    // a failing rank would have the launcher kill rank 0 before it has printed anything.
+    if (launcherRank() > 0) return 0;
     return app.exit(e) == 0 ? 0 : 1;  // prints help or "error: ..."; every usage error is status 1
   }
   swarmbt::bt::setLimits(limits);

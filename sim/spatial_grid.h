@@ -79,13 +79,16 @@ class SpatialGrid {
 class NeighbourLists {
  public:
   NeighbourLists() = default;
-  /// Copies the lists, not the scratch space of build() (World copies them every step).
+  /// Copies the lists, not the scratch space of build().
   NeighbourLists(const NeighbourLists& other) : start_(other.start_), list_(other.list_) {}
   NeighbourLists& operator=(const NeighbourLists& other) {
     start_ = other.start_;
     list_ = other.list_;
     return *this;
   }
+  /// Moves everything (World swaps its two sets of lists every step).
+  NeighbourLists(NeighbourLists&&) noexcept = default;
+  NeighbourLists& operator=(NeighbourLists&&) noexcept = default;
 
   /// n robots without neighbours.
   void clear(std::size_t n);

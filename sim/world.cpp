@@ -108,6 +108,7 @@ void World::build(const std::vector<RobotPlacement>& placements) {
   }
   near_.clear(n);
   heard_.clear(n);
+  heardIsNear_ = false;
   agreement_ = FloodedAgreement(n);
   freeFlight_ = scenario_.direct_free_robots;
   buildSpatialIndex();
@@ -268,8 +269,9 @@ void World::communicate() {
     s.pgoal = p;
     s.vgoal = (p != 0.0) ? bt::Vec2{} : v;
   }
-  // What the next step's sensing knows of these messages.
-  heard_ = near_;
+  // What the next step's sensing knows of these messages: this step's lists, which sense()
+  // moves into heard_ before it builds the next ones (no copy of the lists every step).
+  heardIsNear_ = true;
   for (Robot& r : robots_) r.messageLoad = r.state.load_seen;
 }
 

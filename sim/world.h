@@ -125,7 +125,7 @@ class World {
   std::span<const std::uint32_t> neighbours(std::size_t i) const { return near_.of(i); }
   /// The robots whose message of the previous step robot i received, ascending index.
   std::span<const std::uint32_t> heardFrom(std::size_t i) const {
-    return imperfectMessages_ ? channel_.senders(i) : heard_.of(i);
+    return imperfectMessages_ ? channel_.senders(i) : (heardIsNear_ ? near_ : heard_).of(i);
   }
 
   /// Whether robot i has failed (docs/noise.md, "Failures"): it no longer senses, decides,
@@ -214,6 +214,7 @@ class World {
   std::vector<Load> loads_;
   NeighbourLists near_;   // within r_bcam = r_comms now
   NeighbourLists heard_;  // message of the previous step received
+  bool heardIsNear_ = false;  // heard_ is near_ (communicate ran since the last sense): see sense()
   SpatialGrid robotGrid_, loadGrid_, nestGrid_;  // docs/simulator.md: spatial index
   std::vector<bt::Vec2> positions_;              // robot centres at the latest sensing
   std::vector<b2Fixture*> candidates_;  // scratch for the ray casts

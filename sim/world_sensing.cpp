@@ -85,6 +85,10 @@ void World::sense() {
   // Who sees (and hears) whom: centre distance within 1 m.
   for (std::size_t i = 0; i < n; ++i) positions_[i] = robots_[i].state.position_m;
   robotGrid_.buildPoints(positions_);
+  if (heardIsNear_) {  // the lists the last messages went by become "heard"; near_ is rebuilt
+    std::swap(heard_, near_);
+    heardIsNear_ = false;
+  }
   near_.build(positions_, kCameraRange_m, robotGrid_);
   sensedAt_ = steps_;
   indexLoads();
