@@ -35,6 +35,7 @@ struct SimulateOptions {
   unsigned threads = 0;
   bool json = false;
   std::string trace;
+  int trace_every = 1;
   std::string replay;
   std::vector<std::string> libraries;
 };
@@ -207,7 +208,7 @@ int runSimulate(const SimulateOptions& o, MpiSession* mpi) {
   std::optional<sim::JsonLinesTrace> trace;
   if (!o.trace.empty() || !o.replay.empty()) {
     // The first run is traced; the others run as usual (the trace does not change a run).
-    trace.emplace();
+    trace.emplace(o.trace_every);
     runs.push_back(sim::evaluate(scenario, explore, controller, seeds[0], &*trace));
     progress(1, seeds.size());
     try {
@@ -267,6 +268,13 @@ const bool kRegistered = registerCommand(
        sub.add_flag("--json", o->json, "Print one JSON document instead of text");
        sub.add_option("--trace", o->trace, "Write the first run's trace (JSON Lines, docs/trace-format.md)");
        sub.add_option("--replay", o->replay, "Write the first run as a self-contained HTML replay page");
+       sub.add_option("--trace-every", o->trace_every,
+                      "With --trace or --replay: keep every K-th control step (and the last) (default 1)")
+           ->check(integerIn(1, 1000000));
+       sub.parse_complete_callback([o] {
+         if (o->trace_every != 1 && o->trace.empty() && o->replay.empty())
+           throw CLI::ValidationError("--trace-every", "needs --trace or --replay");
+       });
        addLibraryOption(sub, o->libraries);
        sub.footer("Each run: the robots explore for the scenario's exploration time (not scored), then run TREE "
                   "for its controller time. Results do not depend on --threads.");

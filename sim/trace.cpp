@@ -52,7 +52,10 @@ void JsonLinesTrace::begin(const World& world, std::uint64_t seed) {
   h["t_explore"] = num(s.t_explore_s);
   h["t_sim"] = num(s.t_sim_s);
   if (s.loads_return) h["continuous"] = true;  // the continuous task: step lines count deliveries
+  if (every_ > 1) h["trace_every"] = every_;    // only every K-th step line (and the last)
   text_ = bt::jsonText(h) + "\n";
+  steps_ = 0;
+  pending_.clear();
 }
 
 void JsonLinesTrace::step(const World& world) {
@@ -83,10 +86,17 @@ void JsonLinesTrace::step(const World& world) {
       if (world.failed(i)) failed.push_back(i);
     line["failed"] = std::move(failed);
   }
-  text_ += bt::jsonText(line) + "\n";
+  if (steps_++ % every_ == 0) {
+    text_ += bt::jsonText(line) + "\n";
+    pending_.clear();
+  } else {
+    pending_ = bt::jsonText(line) + "\n";
+  }
 }
 
 void JsonLinesTrace::end(const Evaluation& result) {
+  text_ += pending_;  // the last step, if the stride skipped it
+  pending_.clear();
   Json summary = {{"type", "summary"}};
   const Json run = toJsonValue(result, 4);
   for (const auto& [key, value] : run.items()) summary[key] = value;

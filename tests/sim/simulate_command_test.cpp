@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "bt/file_io.h"
 #include "sim/evaluation.h"
@@ -104,6 +105,43 @@ TEST(SimulateCommand, ReplayPage) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string html = bt::readTextFile(page).value_or("");
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u) << html.substr(0, 40);
+}
+
+// --trace-every K keeps the step lines 0, K, 2K, ... and the last of the full trace, exactly,
+// says so in the header, and changes nothing else (the summary, the printed results).
+TEST(SimulateCommand, TraceEveryKeepsEveryKthStepAndTheLast) {
+  const Result full = simulate(kTransport + " --trace " + temp("full.jsonl"));
+  const Result tenth = simulate(kTransport + " --trace-every 10 --trace " + temp("tenth.jsonl"));
+  ASSERT_EQ(full.status, 0) << full.err;
+  ASSERT_EQ(tenth.status, 0) << tenth.err;
+  EXPECT_EQ(full.out, tenth.out);
+  auto lines = [](const std::string& text) {
+    std::vector<std::string> out;
+    for (std::size_t at = 0; at < text.size();) {
+      const std::size_t end = text.find('\n', at);
+      out.push_back(text.substr(at, end - at));
+      at = end + 1;
+    }
+    return out;
+  };
+  const auto a = lines(bt::readTextFile(temp("full.jsonl")).value_or(""));
+  const auto b = lines(bt::readTextFile(temp("tenth.jsonl")).value_or(""));
+  ASSERT_EQ(a.size(), 668u);  // header, 666 steps (the third delivery at 66.6 s), summary
+  ASSERT_EQ(b.size(), 70u);   // header, steps 0, 10, .., 660 and 665, summary
+  std::string header = a.front();
+  header.insert(header.size() - 1, ",\"trace_every\":10");
+  EXPECT_EQ(b.front(), header);
+  for (std::size_t k = 0; k < 67; ++k) EXPECT_EQ(b[1 + k], a[1 + 10 * k]) << "step " << 10 * k;
+  EXPECT_EQ(b[68], a[666]);  // the last step
+  EXPECT_EQ(b[69], a[667]);  // the summary
+  EXPECT_EQ(a.front().find("trace_every"), std::string::npos);
+
+  const Result alone = simulate(kTransport + " --trace-every 5");
+  EXPECT_EQ(alone.status, 1);
+  EXPECT_NE(alone.err.find("--trace-every: needs --trace or --replay"), std::string::npos) << alone.err;
+  const Result zero = simulate(kTransport + " --trace-every 0 --trace " + temp("zero.jsonl"));
+  EXPECT_EQ(zero.status, 1);
+  EXPECT_NE(zero.err.find("--trace-every: must be an integer in 1..1000000, got \"0\""), std::string::npos) << zero.err;
 }
 
 TEST(SimulateCommand, Errors) {
