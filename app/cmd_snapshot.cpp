@@ -48,7 +48,7 @@ std::function<int()> setupSnapshot(CLI::App& app) {
       std::cerr << opt->output << ": cannot write: " << error << "\n";
       return 1;
     }
-    std::cerr << "wrote " << opt->output << ": " << viz::timeLabel(trace->steps[step]) << "\n";
+    std::cerr << "wrote " << opt->output << ": " << viz::timeLabel(trace->steps[step], trace->header.continuous) << "\n";
     return (opt->png && !writePngBeside(opt->output)) ? 1 : 0;
   };
 }

@@ -55,6 +55,15 @@ TEST_F(VizCommands, SnapshotDrawsTheFrameAtTheTime) {
   EXPECT_EQ(r.output, "wrote " + out + ": t = 5.0 s (control)\n");
   EXPECT_EQ(testing::readText(out), sceneSvg(trace(), 49, true));
 
+  // A continuous-task trace: the message counts the deliveries too, as the frame's time line.
+  std::string continuous = testing::fixtureTrace();
+  continuous.insert(continuous.find('\n') - 1, ",\"continuous\":true");
+  testing::writeText(dir_.file("continuous.trace"), continuous);
+  const auto c = runCommand(kExe + " snapshot " + shellQuote(dir_.file("continuous.trace")) + " --time 5 -o " +
+                            shellQuote(dir_.file("c.svg")));
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_EQ(c.output, "wrote " + dir_.file("c.svg") + ": t = 5.0 s (control), 0 deliveries\n");
+
   r = runCommand(kExe + " snapshot " + shellQuote(trace_) + " -o " + shellQuote(out));  // default: the end
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(testing::readText(out), sceneSvg(trace(), 99, true));
