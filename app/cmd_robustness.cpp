@@ -2,14 +2,20 @@
 // deliveries against one noise axis (docs/robustness.md). Every tree and value runs the same
 // seeds S..S+K-1 (common random numbers), through the same evaluation as `simulate`, so the
 // rows of value 0 equal `simulate --seed S --runs K` when the scenario has no other noise.
+// Under mpirun the runs spread over the ranks (docs/cluster.md), with the same results.
 #include <unistd.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
+#include <thread>
 
 #include "app/command.h"
 #include "app/common.h"
+#include "app/evaluation_bytes.h"
+#include "app/mpi_farm.h"
 #include "app/number_options.h"
 #include "app/robustness_table.h"
 #include "app/robustness_values.h"
@@ -58,53 +64,98 @@ std::optional<std::vector<AxisValue>> readValues(const RobustnessOptions& o) {
   return values;
 }
 
-int runRobustness(const RobustnessOptions& o) {
-  const sim::NoiseAxis* axis = sim::findNoiseAxis(o.axis);
-  if (!axis) return fail("unknown axis \"" + o.axis + "\" (expected " + sim::noiseAxisNames() + ")");
-  if (o.values.has_value() == o.values_file.has_value())
-    return fail(o.values ? "--values and --values-file exclude each other" : "give the values with --values or --values-file");
-  const auto values = readValues(o);
-  if (!values) return 1;
+// What every rank needs for the runs: the axis and its values, the scenario, the trees and the
+// seeds. nullopt after printing why not.
+struct Setup {
+  const sim::NoiseAxis* axis = nullptr;
+  std::vector<AxisValue> values;
+  sim::Scenario scenario;
+  std::vector<sim::ControllerFactory> controllers;
+  sim::ControllerFactory explore;
+  std::vector<std::uint64_t> seeds;
 
-  sim::Scenario scenario = sim::thesisScenario();
+  std::size_t runs() const { return controllers.size() * values.size() * seeds.size(); }
+  /// Run k of them all: tree k / (values × seeds), then value, then seed.
+  sim::Evaluation run(std::size_t k) const {
+    const std::size_t seed = k % seeds.size(), value = (k / seeds.size()) % values.size();
+    const std::size_t tree = k / (seeds.size() * values.size());
+    sim::Scenario noisy = scenario;
+    sim::setNoiseLevel(noisy, *axis, values[value].value);
+    return sim::evaluate(noisy, explore, controllers[tree], seeds[seed]);
+  }
+};
+
+std::optional<Setup> prepare(const RobustnessOptions& o) {
+  Setup setup;
+  setup.axis = sim::findNoiseAxis(o.axis);
+  if (!setup.axis) {
+    fail("unknown axis \"" + o.axis + "\" (expected " + sim::noiseAxisNames() + ")");
+    return std::nullopt;
+  }
+  if (o.values.has_value() == o.values_file.has_value()) {
+    fail(o.values ? "--values and --values-file exclude each other" : "give the values with --values or --values-file");
+    return std::nullopt;
+  }
+  auto values = readValues(o);
+  if (!values) return std::nullopt;
+  setup.values = std::move(*values);
+
+  setup.scenario = sim::thesisScenario();
   if (!o.scenario.empty()) {
     bt::Diagnostics problems;
     auto s = sim::readScenarioFile(o.scenario, problems);
     printDiagnostics(problems);
-    if (!s) return 1;
-    scenario = std::move(*s);
+    if (!s) return std::nullopt;
+    setup.scenario = std::move(*s);
   }
-  if (const auto problem = axisValuesProblem(scenario, *axis, *values)) return fail(*problem);
+  if (const auto problem = axisValuesProblem(setup.scenario, *setup.axis, setup.values)) {
+    fail(*problem);
+    return std::nullopt;
+  }
 
   auto loaded = loadLibrary(o.libraries);
-  if (!loaded) return 1;
+  if (!loaded) return std::nullopt;
   const auto library = std::make_shared<const xml::BehaviourLibrary>(std::move(*loaded));
-  std::vector<sim::ControllerFactory> controllers;
   for (const std::string& file : o.trees) {
     bt::Diagnostics problems;
     const auto controller = xml::Controller::readFile(file, problems, library);
     printDiagnostics(problems);
-    if (!controller) return 1;
-    controllers.push_back(controller->factory());
+    if (!controller) return std::nullopt;
+    setup.controllers.push_back(controller->factory());
   }
   bt::Diagnostics problems;
   const auto exploration = xml::Controller::exploration(problems, library);
   if (!exploration) {
     printDiagnostics(problems);
-    return fail("the behaviour library has no usable Exploration behaviour");
+    fail("the behaviour library has no usable Exploration behaviour");
+    return std::nullopt;
   }
-  const sim::ControllerFactory explore = exploration->factory();
+  setup.explore = exploration->factory();
+  const std::uint64_t first = o.seed.value_or(setup.scenario.seed);
+  for (int k = 0; k < o.runs; ++k) setup.seeds.push_back(first + static_cast<std::uint64_t>(k));
+  return setup;
+}
 
-  RobustnessTable table;
-  table.scenario = scenario.name;
-  table.axis = axis;
-  table.runs = o.runs;
-  table.seed = o.seed.value_or(scenario.seed);
-  table.loads = scenario.loads.size();
-  std::vector<std::uint64_t> seeds;
-  for (int k = 0; k < o.runs; ++k) seeds.push_back(table.seed + static_cast<std::uint64_t>(k));
-
-  const std::size_t total = o.trees.size() * values->size() * seeds.size();
+// Every run, in Setup::run's order: on this process's threads, tree by tree and value by value
+// (with progress), or under MPI as one job over the ranks.
+std::vector<sim::Evaluation> runAll(const Setup& s, unsigned threads, [[maybe_unused]] MpiSession* mpi) {
+#ifdef SWARMBT_WITH_MPI
+  if (mpi) {
+    MpiJobs jobs(*mpi, static_cast<int>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())), 600);
+    const std::vector<std::string> bytes = jobs.run({}, s.runs(), [&](std::size_t k) { return packEvaluation(s.run(k)); });
+    jobs.stop();
+    std::vector<sim::Evaluation> runs;
+    for (const std::string& b : bytes) {
+      auto e = unpackEvaluation(b);
+      if (!e) throw std::runtime_error("an MPI rank could not run a simulation");
+      runs.push_back(std::move(*e));
+    }
+    std::cerr << "robustness: MPI: " << mpi->size() << " ranks, " << jobs.last().remote << " of " << s.runs()
+              << " runs on other ranks\n";
+    return runs;
+  }
+#endif
+  const std::size_t total = s.runs();
   const bool tty = isatty(STDERR_FILENO) != 0;
   std::size_t before = 0;  // runs of the earlier trees and values
   auto progress = [&](std::size_t done_here, std::size_t) {
@@ -115,15 +166,35 @@ int runRobustness(const RobustnessOptions& o) {
     else if (done == total || done % 10 == 0)
       std::cerr << "robustness: " << done << "/" << total << " runs\n";
   };
+  std::vector<sim::Evaluation> runs;
+  for (std::size_t t = 0; t < s.controllers.size(); ++t)
+    for (const AxisValue& v : s.values) {
+      sim::Scenario noisy = s.scenario;
+      sim::setNoiseLevel(noisy, *s.axis, v.value);
+      const auto some = sim::evaluateMany(noisy, s.explore, s.controllers[t], s.seeds, threads, progress);
+      runs.insert(runs.end(), some.begin(), some.end());
+      before += s.seeds.size();
+    }
+  return runs;
+}
+
+int runRobustness(const RobustnessOptions& o, MpiSession* mpi) {
+  const auto setup = prepare(o);
+  if (!setup) return 1;
+  RobustnessTable table;
+  table.scenario = setup->scenario.name;
+  table.axis = setup->axis;
+  table.runs = o.runs;
+  table.seed = setup->seeds.front();
+  table.loads = setup->scenario.loads.size();
   try {
+    const std::vector<sim::Evaluation> runs = runAll(*setup, o.threads, mpi);
+    const std::size_t k = setup->seeds.size();
     for (std::size_t t = 0; t < o.trees.size(); ++t) {
       RobustnessTree tree{o.trees[t], {}};
-      for (const AxisValue& v : *values) {
-        sim::Scenario noisy = scenario;
-        sim::setNoiseLevel(noisy, *axis, v.value);
-        const auto runs = sim::evaluateMany(noisy, explore, controllers[t], seeds, o.threads, progress);
-        tree.points.push_back(robustnessPoint(v.value, runs, table.loads));
-        before += seeds.size();
+      for (std::size_t v = 0; v < setup->values.size(); ++v) {
+        const auto first = runs.begin() + static_cast<std::ptrdiff_t>((t * setup->values.size() + v) * k);
+        tree.points.push_back(robustnessPoint(setup->values[v].value, {first, first + static_cast<std::ptrdiff_t>(k)}, table.loads));
       }
       table.trees.push_back(std::move(tree));
     }
@@ -138,6 +209,19 @@ int runRobustness(const RobustnessOptions& o) {
   }
   std::cout << (o.json ? bt::jsonText(robustnessJson(table)) + "\n" : robustnessText(table));
   return std::cout.flush() ? 0 : 1;
+}
+
+// A worker rank: the runs rank 0 hands out.
+int serveRobustness(const RobustnessOptions& o, [[maybe_unused]] MpiSession* mpi) {
+  const auto setup = prepare(o);
+  if (!setup) return 1;
+#ifdef SWARMBT_WITH_MPI
+  const unsigned threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+  serveJobs(*mpi, static_cast<int>(threads), [&](const std::vector<char>&) -> TaskFunction {
+    return [&setup](std::size_t k) { return packEvaluation(setup->run(k)); };
+  });
+#endif
+  return 0;
 }
 
 const bool kRegistered = registerCommand(
@@ -161,7 +245,13 @@ const bool kRegistered = registerCommand(
        addLibraryOption(sub, o->libraries);
        sub.footer("Every tree and value runs the same seeds; the other settings of the scenario (also its "
                   "other noise) stay. Results do not depend on --threads.");
-       return [o] { return runRobustness(*o); };
+       return [o] {
+         if (!launchedByMpi()) return runRobustness(*o, nullptr);
+         return runAsMpiRank(
+             "robustness", [o](MpiSession* mpi) { return runRobustness(*o, mpi); },
+             [o](MpiSession* mpi) { return serveRobustness(*o, mpi); },
+             "swarmbt robustness: the MPI job was stopped (a rank died, or the launcher was interrupted)");
+       };
      }});
 
 }  // namespace

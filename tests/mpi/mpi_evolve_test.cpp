@@ -224,5 +224,19 @@ TEST(MpiSimulate, RanksGiveTheOneProcessResultsByteForByte) {
   EXPECT_EQ(readFile(dir / "t.jsonl"), oneTrace);
 }
 
+// `swarmbt robustness` spreads its runs (trees x values x seeds) over the ranks and prints the
+// one-process table byte for byte, as JSON and as text.
+TEST(MpiRobustness, RanksGiveTheOneProcessTableByteForByte) {
+  const std::string source = SWARMBT_SOURCE_DIR;
+  const std::vector<std::string> args{"robustness", source + "/examples/controllers/transport.xml",
+                                      source + "/examples/gp/seed.xml", "--axis", "miss", "--values", "0,0.2",
+                                      "--runs", "3"};
+  for (const std::vector<std::string>& format : {std::vector<std::string>{"--json"}, std::vector<std::string>{}}) {
+    const std::string one = output(std::vector<std::string>{kExe} + args + format);
+    ASSERT_GT(one.size(), 200u);
+    EXPECT_EQ(output(mpirun(3) + args + format + std::vector<std::string>{"--threads", "1"}), one);
+  }
+}
+
 }  // namespace
 }  // namespace swarmbt
