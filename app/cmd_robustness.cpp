@@ -142,14 +142,8 @@ std::vector<sim::Evaluation> runAll(const Setup& s, unsigned threads, [[maybe_un
 #ifdef SWARMBT_WITH_MPI
   if (mpi) {
     MpiJobs jobs(*mpi, static_cast<int>(threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency())), 600);
-    const std::vector<std::string> bytes = jobs.run({}, s.runs(), [&](std::size_t k) { return packEvaluation(s.run(k)); });
+    const auto runs = unpackEvaluations(jobs.run({}, s.runs(), [&](std::size_t k) { return packEvaluation(s.run(k)); }));
     jobs.stop();
-    std::vector<sim::Evaluation> runs;
-    for (const std::string& b : bytes) {
-      auto e = unpackEvaluation(b);
-      if (!e) throw std::runtime_error("an MPI rank could not run a simulation");
-      runs.push_back(std::move(*e));
-    }
     std::cerr << "robustness: MPI: " << mpi->size() << " ranks, " << jobs.last().remote << " of " << s.runs()
               << " runs on other ranks\n";
     return runs;

@@ -155,12 +155,7 @@ std::vector<sim::Evaluation> runMany(const Setup& s, std::span<const std::uint64
       return packEvaluation(sim::evaluate(s.scenario, s.explore, s.controller, seeds[k]));
     });
     jobs.stop();
-    std::vector<sim::Evaluation> runs;
-    for (const std::string& b : bytes) {
-      auto e = unpackEvaluation(b);
-      if (!e) throw std::runtime_error("an MPI rank could not run a simulation");
-      runs.push_back(std::move(*e));
-    }
+    const auto runs = unpackEvaluations(bytes);
     if (progress) progress(seeds.size(), seeds.size());
     std::cerr << "simulate: MPI: " << mpi->size() << " ranks, " << jobs.last().remote << " of " << seeds.size()
               << " runs on other ranks\n";

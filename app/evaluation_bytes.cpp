@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
 
 namespace swarmbt::app {
 namespace {
@@ -87,6 +88,17 @@ std::optional<sim::Evaluation> unpackEvaluation(std::string_view bytes) {
   }
   if (!r.done()) return std::nullopt;
   return e;
+}
+
+std::vector<sim::Evaluation> unpackEvaluations(const std::vector<std::string>& results) {
+  std::vector<sim::Evaluation> runs;
+  runs.reserve(results.size());
+  for (const std::string& bytes : results) {
+    auto e = unpackEvaluation(bytes);
+    if (!e) throw std::runtime_error("an MPI rank could not run a simulation");
+    runs.push_back(std::move(*e));
+  }
+  return runs;
 }
 
 }  // namespace swarmbt::app
