@@ -78,18 +78,6 @@ class SpatialGrid {
 /// ascending index order (a compressed table: one flat list and offsets).
 class NeighbourLists {
  public:
-  NeighbourLists() = default;
-  /// Copies the lists, not the scratch space of build().
-  NeighbourLists(const NeighbourLists& other) : start_(other.start_), list_(other.list_) {}
-  NeighbourLists& operator=(const NeighbourLists& other) {
-    start_ = other.start_;
-    list_ = other.list_;
-    return *this;
-  }
-  /// Moves everything (World swaps its two sets of lists every step).
-  NeighbourLists(NeighbourLists&&) noexcept = default;
-  NeighbourLists& operator=(NeighbourLists&&) noexcept = default;
-
   /// n robots without neighbours.
   void clear(std::size_t n);
   /// Robot j is a neighbour of robot i iff j != i and |p_j − p_i|² <= range_m², computed as

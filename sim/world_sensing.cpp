@@ -67,9 +67,9 @@ void World::sense() {
   // Pose and heading ϕ: the direction of the velocity, kept while (nearly) still.
   for (Robot& r : robots_) {
     RobotState& s = r.state;
-    s.position_m = {static_cast<double>(r.body->GetPosition().x), static_cast<double>(r.body->GetPosition().y)};
+    s.position_m = fromB2(r.body->GetPosition());
     const b2Vec2 velocity = bodyVelocity(r);
-    s.velocity_mps = {static_cast<double>(velocity.x), static_cast<double>(velocity.y)};
+    s.velocity_mps = fromB2(velocity);
     const bt::Vec2 v = s.velocity_mps;
     // A robot cruising at its target keeps the very same velocity bits for many steps (about
     // two steps in three at 1,024 robots): its heading is then the one already computed.

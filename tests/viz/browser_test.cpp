@@ -31,6 +31,13 @@ std::string findChromium() {
   return "";
 }
 
+/// Declares `var`, the browser, or skips the test, loudly, when there is none.
+#define REQUIRE_CHROMIUM(var)                                                                                    \
+  const std::string var = findChromium();                                                                        \
+  if (var.empty())                                                                                               \
+  GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the replay page was NOT checked in a " \
+                  "browser"
+
 /// The DOM of `url` after its scripts ran, as chromium --dump-dom prints it.
 std::string dumpDom(const std::string& chromium, const std::string& url, const testing::TempDir& dir) {
   static int run = 0;
@@ -65,10 +72,7 @@ std::string loadLook(const std::string& doc, int id) {
 }
 
 TEST(ReplayBrowser, ReplayPageLoadsTheTraceAndTheSliderMovesTheRobots) {
-  const std::string chromium = findChromium();
-  if (chromium.empty())
-    GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the replay page was NOT checked in a "
-                    "browser";
+  REQUIRE_CHROMIUM(chromium);
   testing::TempDir dir("browser");
   const testing::FixtureSpec spec{.robots = 16, .loads = 3, .duration_s = 130, .t_explore_s = 10};
   const std::string trace_path = dir.file("run.trace");
@@ -122,10 +126,7 @@ TEST(ReplayBrowser, ReplayPageLoadsTheTraceAndTheSliderMovesTheRobots) {
 }
 
 TEST(ReplayBrowser, PlayButtonAdvancesTheReplay) {
-  const std::string chromium = findChromium();
-  if (chromium.empty())
-    GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the replay page was NOT checked in a "
-                    "browser";
+  REQUIRE_CHROMIUM(chromium);
   testing::TempDir dir("play");
   const std::string trace_path = dir.file("run.trace");
   testing::writeText(trace_path, testing::fixtureTrace());
@@ -166,10 +167,7 @@ TEST(ReplayBrowser, PlayButtonAdvancesTheReplay) {
 // robot and the time line look as `swarmbt snapshot` draws them: the failed robots grey, the
 // deliveries counted.
 TEST(ReplayBrowser, FailedRobotsAndDeliveriesAreDrawnAsTheSnapshotDrawsThem) {
-  const std::string chromium = findChromium();
-  if (chromium.empty())
-    GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the replay page was NOT checked in a "
-                    "browser";
+  REQUIRE_CHROMIUM(chromium);
   testing::TempDir dir("failures");
   const std::string exe = shellQuote(SWARMBT_EXE);
   const std::string tree = shellQuote(std::string(SWARMBT_SOURCE_DIR) + "/examples/controllers/transport.xml");
@@ -214,10 +212,7 @@ TEST(ReplayBrowser, FailedRobotsAndDeliveriesAreDrawnAsTheSnapshotDrawsThem) {
 // shortened to 45 s) opens and plays. Its 450 steps x 1,024 robots are more than
 // kReplayMaxRobotSteps, so the page keeps every second step (and the last).
 TEST(ReplayBrowser, AThousandRobotReplayOpensAndPlays) {
-  const std::string chromium = findChromium();
-  if (chromium.empty())
-    GTEST_SKIP() << "chromium is not installed (apt-get install -y chromium): the replay page was NOT checked in a "
-                    "browser";
+  REQUIRE_CHROMIUM(chromium);
   testing::TempDir dir("swarm");
   std::string scenario = testing::readText(std::string(SWARMBT_SOURCE_DIR) + "/examples/scenarios/swarm1024.xml");
   scenario = std::regex_replace(scenario, std::regex("<Times explore=\"10\" control=\"120\"/>"),
