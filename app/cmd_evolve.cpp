@@ -239,6 +239,9 @@ int runEvolve(const EvolveOptions& o, [[maybe_unused]] MpiSession* mpi) {
             << (config.validation_top > 0 ? ", best.xml validated on " + std::to_string(config.validation_seeds) +
                                                 " seeds"
                                           : std::string())
+            << (config.final_top > 0 ? " and chosen at the end among " + std::to_string(config.final_top) +
+                                           " leaders on " + std::to_string(config.final_seeds) + " fresh seeds"
+                                     : std::string())
             << "\n";
 
   const auto start = std::chrono::steady_clock::now();
@@ -264,10 +267,19 @@ int runEvolve(const EvolveOptions& o, [[maybe_unused]] MpiSession* mpi) {
               << (s.validation ? "  validated best " + fixed(s.validation_fitness) + ", delivered " +
                                      fixed(s.validation_delivered, 2)
                                : std::string())
+              << (s.seeded ? " (seed " + fixed(s.seed_validation.fitness) + ", " + fixed(s.seed_validation.delivered, 2) + ")"
+                           : std::string())
               << "  size " << s.best_size << "/" << fixed(s.mean_size, 1) << "  c "
               << fixed(s.parsimony_c, 4) << "  sims " << s.evaluations + s.validation_evaluations << "  "
               << fixed(perGeneration, 1) << " s/generation"
               << (left > 0 ? ", about " + duration(perGeneration * left) + " left" : "") << "\n";
+    if (s.finalised)
+      std::cerr << "evolve: final validation of " << s.finalists << " leaders on " << config.final_seeds
+                << " fresh seeds: best.xml " << fixed(s.final_runs.fitness) << ", delivered "
+                << fixed(s.final_runs.delivered, 2)
+                << (s.seed_final ? " (seed " + fixed(s.seed_final->fitness) + ", " + fixed(s.seed_final->delivered, 2) + ")"
+                                 : std::string())
+                << "\n";
 #ifdef SWARMBT_WITH_MPI
     if (farm)
       std::cerr << "evolve: MPI: " << mpi->size() << " ranks, " << fixed(farm->last().tasks / farm->last().seconds, 1)

@@ -265,6 +265,10 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
       Attributes a(*e, file, out);
       a.integer("top", c.validation_top, 0, 1000000);
       a.integer("seeds", c.validation_seeds, 0, 1000000);
+    } else if (name == "final_validation") {
+      Attributes a(*e, file, out);
+      a.integer("top", c.final_top, 0, 1000000);
+      a.integer("seeds", c.final_seeds, 0, 1000000);
     } else if (name == "depth") {
       Attributes a(*e, file, out);
       a.integer("init_min", c.init_depth_min, 0, 1000);
@@ -320,8 +324,8 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
     } else {
       out.push_back({file, e->GetLineNum(), "/evolution/" + name,
                      "unexpected element <" + name +
-                         "> (expected run, objective, scenario, breeding, bloat, depth, primitives, validation, library, "
-                         "seed_tree)"});
+                         "> (expected run, objective, scenario, breeding, bloat, depth, primitives, validation, "
+                         "final_validation, library, seed_tree)"});
     }
   }
   if (out.size() != before) return std::nullopt;
@@ -368,6 +372,11 @@ bool checkConfig(const GpConfig& c, bt::Diagnostics& out, const std::string& fil
   if ((c.validation_top > 0) != (c.validation_seeds > 0))
     report("validation needs both top and seeds above 0 (or both 0: no validation), got top " +
            std::to_string(c.validation_top) + " and seeds " + std::to_string(c.validation_seeds));
+  if ((c.final_top > 0) != (c.final_seeds > 0))
+    report("final_validation needs both top and seeds above 0 (or both 0: none), got top " +
+           std::to_string(c.final_top) + " and seeds " + std::to_string(c.final_seeds));
+  if (c.final_top > 0 && c.validation_top == 0)
+    report("final_validation chooses among validated genomes: it needs <validation top=... seeds=...>");
   if (c.t_sim_s && !(*c.t_sim_s > 0)) report("t_sim must be positive");
   if (c.t_explore_s && !(*c.t_explore_s >= 0)) report("t_explore must not be negative");
   return out.size() == before;
@@ -401,6 +410,9 @@ std::string writeConfigText(const GpConfig& c, const xml::BehaviourLibrary& libr
   s += "  </primitives>\n";
   s += "  <validation top=\"" + std::to_string(c.validation_top) + "\" seeds=\"" +
        std::to_string(c.validation_seeds) + "\"/>\n";
+  if (c.final_top > 0)
+    s += "  <final_validation top=\"" + std::to_string(c.final_top) + "\" seeds=\"" + std::to_string(c.final_seeds) +
+         "\"/>\n";
   for (const auto& l : c.libraries) s += "  <library file=\"" + bt::escapeXml(l) + "\"/>\n";
   if (c.seed_tree) {
     s += "  <seed_tree>\n" + c.seed_tree->text(library, 2) + "  </seed_tree>\n";

@@ -49,6 +49,11 @@ struct GpConfig {
   int validation_top = 0;     ///< the top few of each generation (by fitness) are re-simulated
   int validation_seeds = 0;   ///< on this many fixed validation seeds
 
+  // <final_validation>: when the run is complete, its leaders are simulated on fresh seeds and
+  // best.xml is chosen among them (gp/final_validation.h); off when top = 0
+  int final_top = 0;          ///< the leaders: the genomes with the highest validation fitness
+  int final_seeds = 0;        ///< simulated on this many final seeds
+
   // <depth> (edges of the evolved subtree; the frame adds one)
   int init_depth_min = 1;     ///< d_min of ramped half-and-half (thesis §10: [1, 5])
   int init_depth_max = 5;     ///< d_max

@@ -130,29 +130,47 @@ std::optional<Individual> readIndividual(const XMLElement& e, const xml::Behavio
   return ind;
 }
 
+/// An <individual> element's text under another element name.
+std::string renamed(std::string element, const std::string& name) {
+  element.replace(element.find("<individual"), 11, "<" + name);
+  element.replace(element.rfind("</individual>"), 13, "</" + name + ">");
+  return element;
+}
+
+/// A validation record as <NAME fitness=... runs=...>genome</NAME> elements.
+std::string recordXml(const ValidationRecord& record, const std::string& name, const xml::BehaviourLibrary& library) {
+  std::string s;
+  for (const auto& [text, v] : record) {
+    s += "  <" + name + validationAttributes(v, "") + ">\n";
+    std::string error;
+    s += Genome::parse(text, &error)->text(library, 2);
+    s += "  </" + name + ">\n";
+  }
+  return s;
+}
+
 std::string stateXml(const RunState& st, const xml::BehaviourLibrary& library) {
   std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<!-- swarmbt evolve: what --resume continues from (written after every generation) -->\n";
   s += "<evolution_state version=\"1\" generation=\"" + std::to_string(st.generation) + "\" seed=\"" +
        std::to_string(st.seed) + "\" evaluations=\"" + std::to_string(st.evaluations) + "\" seconds=\"" +
-       exact(st.seconds) + "\" validation_evaluations=\"" + std::to_string(st.validation_evaluations) + "\">\n";
+       exact(st.seconds) + "\" validation_evaluations=\"" + std::to_string(st.validation_evaluations) + "\"" +
+       (st.final_choice >= 0 ? " final_choice=\"" + std::to_string(st.final_choice) + "\"" : std::string()) + ">\n";
   for (const auto& row : st.csv_rows) s += "  <row>" + bt::escapeXml(row) + "</row>\n";
-  if (st.best) {
-    std::string b = individualXml(*st.best, st.best_index, library, true,
-                                  " generation=\"" + std::to_string(st.best_generation) + "\"" +
-                                      validationAttributes(st.best_validation, "validation_"));
-    b.replace(b.find("<individual"), 11, "<best");
-    b.replace(b.rfind("</individual>"), 13, "</best>");
-    s += b;
-  }
+  if (st.best)
+    s += renamed(individualXml(*st.best, st.best_index, library, true,
+                               " generation=\"" + std::to_string(st.best_generation) + "\"" +
+                                   validationAttributes(st.best_validation, "validation_")),
+                 "best");
   for (std::size_t i = 0; i < st.population.size(); ++i)
     s += individualXml(st.population[i], static_cast<int>(i), library, true);
-  for (const auto& [text, v] : st.validated) {
-    s += "  <validated" + validationAttributes(v, "") + ">\n";
-    std::string error;
-    s += Genome::parse(text, &error)->text(library, 2);
-    s += "  </validated>\n";
-  }
+  s += recordXml(st.validated, "validated", library);
+  for (const Leader& l : st.leaders)
+    s += renamed(individualXml(l.individual, l.index, library, true,
+                               " generation=\"" + std::to_string(l.generation) + "\"" + (l.pinned ? " pinned=\"true\"" : "") +
+                                   validationAttributes(l.validation, "validation_")),
+                 "leader");
+  s += recordXml(st.final_validated, "final_validated", library);
   s += "</evolution_state>\n";
   return s;
 }
@@ -163,17 +181,19 @@ std::string seedList(const std::vector<std::uint64_t>& seeds) {
   return text;
 }
 
-/// `validation` (the run's validation seeds) is written only when the run validates.
+/// `validation` (the run's validation seeds) is written only when the run validates, and
+/// `finals` (its final seeds) only with final validation.
 std::string populationXml(const std::vector<Individual>& pop, int generation, double c,
                           const std::vector<std::uint64_t>& seeds, const std::vector<std::uint64_t>& validation,
-                          const xml::BehaviourLibrary& library) {
+                          const std::vector<std::uint64_t>& finals, const xml::BehaviourLibrary& library) {
   const std::string seedText = seedList(seeds);
   std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<!-- swarmbt evolve: the genomes of one generation (the evolved part, without the frame), with their mean "
        "fitness over the generation's evaluation seeds; adjusted = fitness - parsimony_c * size -->\n";
   s += "<population generation=\"" + std::to_string(generation) + "\" parsimony_c=\"" + general(c) +
        "\" seeds=\"" + seedText + "\"" +
-       (validation.empty() ? std::string() : " validation_seeds=\"" + seedList(validation) + "\"") + ">\n";
+       (validation.empty() ? std::string() : " validation_seeds=\"" + seedList(validation) + "\"") +
+       (finals.empty() ? std::string() : " final_seeds=\"" + seedList(finals) + "\"") + ">\n";
   for (std::size_t i = 0; i < pop.size(); ++i)
     s += individualXml(pop[i], static_cast<int>(i), library, false,
                        " adjusted=\"" + fixed(pop[i].fitness - c * pop[i].size, 6) + "\"");
@@ -181,21 +201,38 @@ std::string populationXml(const std::vector<Individual>& pop, int generation, do
   return s;
 }
 
-std::string bestXml(const RunState& st, int evals, int validation_runs, const xml::BehaviourLibrary& library) {
-  xml::TreeDocument doc = framedDocument(st.best->genome, "best.xml");
-  const std::string note = " swarmbt evolve: the best controller so far: generation " +
-                           std::to_string(st.best_generation) + ", individual " + std::to_string(st.best_index) +
-                           ", mean fitness " + fixed(st.best->fitness, 6) + " (normalised " +
-                           fixed(st.best->normalised, 6) + ") over " + std::to_string(evals) + " evaluations, " +
-                           std::to_string(st.best->size) + (st.best->size == 1 ? " node" : " nodes") +
-                           " without the frame" +
-                           (validation_runs == 0
-                                ? std::string()
-                                : "; on the " + std::to_string(validation_runs) + " validation runs: fitness " +
-                                      fixed(st.best_validation.fitness, 6) + " (normalised " +
-                                      fixed(st.best_validation.normalised, 6) + "), " +
-                                      fixed(st.best_validation.delivered, 3) + " loads delivered per run") +
-                           " ";
+std::string figures(const Validated& v) {
+  return "fitness " + fixed(v.fitness, 6) + " (normalised " + fixed(v.normalised, 6) + "), " + fixed(v.delivered, 3) +
+         " loads delivered per run";
+}
+
+/// best.xml: the provisional best, or, in a complete run with final validation, the final choice
+/// with its figures on the final seeds (and the seed tree's, in a seeded run).
+std::string bestXml(const RunState& st, const GpConfig& config, const xml::BehaviourLibrary& library) {
+  const bool finalised = st.final_choice >= 0;
+  const Leader* chosen = finalised ? &st.leaders[static_cast<std::size_t>(st.final_choice)] : nullptr;
+  const Individual& best = chosen ? chosen->individual : *st.best;
+  const Validated& validation = chosen ? chosen->validation : st.best_validation;
+  xml::TreeDocument doc = framedDocument(best.genome, "best.xml");
+  std::string note = std::string(" swarmbt evolve: ") + (finalised ? "the final choice" : "the best controller so far") +
+                     ": generation " + std::to_string(chosen ? chosen->generation : st.best_generation) +
+                     ", individual " + std::to_string(chosen ? chosen->index : st.best_index) + ", mean fitness " +
+                     fixed(best.fitness, 6) + " (normalised " + fixed(best.normalised, 6) + ") over " +
+                     std::to_string(config.evals) + " evaluations, " + std::to_string(best.size) +
+                     (best.size == 1 ? " node" : " nodes") + " without the frame" +
+                     (config.validation_seeds == 0 ? std::string()
+                                                   : "; on the " + std::to_string(config.validation_seeds) +
+                                                         " validation runs: " + figures(validation));
+  if (chosen) {
+    note += "; on the " + std::to_string(config.final_seeds) + " final runs (seeds nothing was chosen on): " +
+            figures(st.final_validated.at(best.genome.text(library))) + "; chosen among " +
+            std::to_string(st.leaders.size()) + " leaders by the mean over both";
+    for (const Leader& l : st.leaders)
+      if (l.pinned)
+        note += "; the seed tree: " + figures(l.validation) + " on the validation runs, " +
+                figures(st.final_validated.at(l.individual.genome.text(library))) + " on the final runs";
+  }
+  note += " ";
   doc.dom().InsertFirstChild(doc.dom().NewComment(note.c_str()));
   return xml::writeCanonical(doc, library);
 }
@@ -282,16 +319,30 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
       // A run made before the columns after seconds existed: they are unknown for its rows.
       if (std::count(row.begin(), row.end(), ',') == 9) row += ",,,,,";
       st.csv_rows.push_back(std::move(row));
-    } else if (name == "validated") {
+    } else if (name == "validated" || name == "final_validated") {
       Validated v;
       const XMLElement* top = e->FirstChildElement();
       if (!readValidation(*e, "", v) || !top || top->NextSiblingElement())
-        return bad("line " + std::to_string(e->GetLineNum()) + ": a malformed <validated>");
+        return bad("line " + std::to_string(e->GetLineNum()) + ": a malformed <" + name + ">");
       if (std::string why2; !checkGenome(*top, library, path, &why2)) {
         *error = why2;
         return std::nullopt;
       }
-      st.validated[Genome(*top).text(library)] = v;
+      (name == "validated" ? st.validated : st.final_validated)[Genome(*top).text(library)] = v;
+    } else if (name == "leader") {
+      std::string why2;
+      auto ind = readIndividual(*e, library, path, &why2);
+      if (!ind) {
+        *error = why2;
+        return std::nullopt;
+      }
+      Leader l;
+      l.individual = std::move(*ind);
+      l.pinned = e->BoolAttribute("pinned", false);
+      if (!readInt(*e, "generation", l.generation, 0, kMostGenerations - 1) ||
+          !readInt(*e, "index", l.index, 0, kMostGenerations) || !readValidation(*e, "validation_", l.validation))
+        return bad("line " + std::to_string(e->GetLineNum()) + ": a malformed <leader>");
+      st.leaders.push_back(std::move(l));
     } else if (name == "best" || name == "individual") {
       std::string why2;
       auto ind = readIndividual(*e, library, path, &why2);
@@ -314,6 +365,12 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
     }
   }
   if (static_cast<int>(st.csv_rows.size()) != st.generation + 1) return bad("the rows do not match the generation");
+  if (root->Attribute("final_choice") &&
+      !readInt(*root, "final_choice", st.final_choice, 0, static_cast<std::int64_t>(st.leaders.size()) - 1))
+    return bad("final_choice does not name one of its leaders");
+  for (const Leader& l : st.leaders)
+    if (st.final_choice >= 0 && !st.final_validated.count(l.individual.genome.text(library)))
+      return bad("a leader of the final choice has no final figures");
   return st;
 }
 
@@ -367,25 +424,43 @@ RunOutcome runEvolution(const RunSettings& s) {
     // Files of a generation that was interrupted before its state was saved are rewritten
     // below with the same content; the table and best.xml go back to the saved state now.
     write("generations.csv", csvText(st.csv_rows));
-    if (st.best) write("best.xml", bestXml(st, config.evals, config.validation_seeds, library));
+    if (st.best) write("best.xml", bestXml(st, config, library));
 
     const bool validating = config.validation_top > 0;
+    const bool finalising = config.final_top > 0;
     const std::vector<std::uint64_t> validation_seeds = validationSeeds(config.seed, config.validation_seeds);
+    const std::vector<std::uint64_t> final_seeds = finalSeeds(config.seed, config.final_seeds);
+    if (overlaps(final_seeds, validation_seeds)) return fail("the final seeds include a validation seed; choose another --seed");
+    // Whether generation g fits the budget, keeping room for the final simulations.
+    auto fits = [&](int g) {
+      if (config.budget == 0) return true;
+      const std::uint64_t seeded = config.seed_tree ? 1 : 0;
+      const std::uint64_t validated = validating ? config.validation_top + (g == 0 ? seeded : 0) : 0;
+      const std::uint64_t finals = finalising ? (config.final_top + seeded) * static_cast<std::uint64_t>(config.final_seeds) : 0;
+      const std::uint64_t most = static_cast<std::uint64_t>(config.population) * static_cast<std::uint64_t>(config.evals) +
+                                 validated * static_cast<std::uint64_t>(config.validation_seeds) + finals;
+      return st.evaluations + st.validation_evaluations + most <= config.budget;
+    };
+    std::string seed_text;  // the seed tree's canonical text, as generation 0 holds it
+    if (config.seed_tree) {
+      Genome seed = *config.seed_tree;
+      seed.canonicalise(library);
+      seed_text = seed.text(library);
+    }
     outcome.first_generation = st.generation + 1;
     outcome.last_generation = st.generation;
     const auto start = std::chrono::steady_clock::now();
     const double seconds_before = st.seconds;
     std::vector<Individual> population = std::move(st.population);
     for (int g = st.generation + 1; g < config.generations; ++g) {
-      if (config.budget > 0) {
-        const int validated = validating ? config.validation_top + (g == 0 && config.seed_tree ? 1 : 0) : 0;
-        const std::uint64_t most = static_cast<std::uint64_t>(config.population) * static_cast<std::uint64_t>(config.evals) +
-                                   static_cast<std::uint64_t>(validated) * static_cast<std::uint64_t>(config.validation_seeds);
-        if (st.evaluations + st.validation_evaluations + most > config.budget) {
-          outcome.budget_reached = true;
-          break;
-        }
+      if (!fits(g)) {
+        outcome.budget_reached = true;
+        break;
       }
+      // A complete run given more generations is no longer complete: best.xml is the provisional
+      // best again until the new last generation chooses anew.
+      bool improved = st.final_choice >= 0;
+      st.final_choice = -1;
       if (g == 0) {
         bt::Rng rng(initialisationSeed(config.seed));
         population = initialPopulation(config, set, rng);
@@ -394,7 +469,7 @@ RunOutcome runEvolution(const RunSettings& s) {
         population = nextGeneration(population, config, set, rng);
       }
       const std::vector<std::uint64_t> seeds = evaluationSeeds(config.seed, g, config.evals);
-      if (validating && overlaps(seeds, validation_seeds))
+      if ((validating && overlaps(seeds, validation_seeds)) || overlaps(seeds, final_seeds))
         return fail("generation " + std::to_string(g) + "'s evaluation seeds include a validation seed; "
                     "choose another --seed");
       st.evaluations += evaluatePopulation(population, s.fitness, seeds, config.threads, library, nullptr, s.farm);
@@ -420,7 +495,6 @@ RunOutcome runEvolution(const RunSettings& s) {
       sum.best_delivered = population[best].delivered;
       sum.evaluations = st.evaluations;
 
-      bool improved = false;
       auto take = [&](std::size_t i) {
         improved = true;
         st.best = population[i];
@@ -437,19 +511,42 @@ RunOutcome runEvolution(const RunSettings& s) {
             validate(population, candidates, st.validated, s.fitness, validation_seeds, config.threads, library, s.farm);
         for (std::size_t i : candidates) {
           const Validated& v = st.validated.at(population[i].genome.text(library));
-          // A seed tree is a controller known to work: in a seeded run best.xml changes only
-          // for one that is better beyond the noise of the validation seeds.
-          const bool better = config.seed_tree ? clearlyBetter(v, st.best_validation, kSeedReplacementZ)
-                                               : v.fitness > st.best_validation.fitness;
+          // A seed tree is a controller known to work: in a seeded run without final validation
+          // best.xml changes only for one that is better beyond the noise of the validation
+          // seeds. With it, the final seeds are that guard.
+          const bool better = config.seed_tree && !finalising ? clearlyBetter(v, st.best_validation, kSeedReplacementZ)
+                                                              : v.fitness > st.best_validation.fitness;
           if (!st.best || better) {
             take(i);
             st.best_validation = v;
           }
+          if (finalising)
+            admitLeader(st.leaders, Leader{population[i], g, static_cast<int>(i), v, g == 0 && config.seed_tree && i == 0},
+                        config.final_top, library);
         }
+        const bool last = g + 1 >= config.generations || !fits(g + 1);
+        if (finalising && last) {
+          st.validation_evaluations += validateFinalists(st.leaders, st.final_validated, s.fitness, final_seeds,
+                                                         config.threads, library, s.farm);
+          st.final_choice = static_cast<int>(*finalChoice(st.leaders, st.final_validated, library));
+          improved = true;
+          const Leader& chosen = st.leaders[static_cast<std::size_t>(st.final_choice)];
+          sum.finalised = true;
+          sum.finalists = static_cast<int>(st.leaders.size());
+          sum.final_runs = st.final_validated.at(chosen.individual.genome.text(library));
+          for (const Leader& l : st.leaders)
+            if (l.pinned) sum.seed_final = st.final_validated.at(l.individual.genome.text(library));
+        }
+        const Validated& shown = st.final_choice >= 0 ? st.leaders[static_cast<std::size_t>(st.final_choice)].validation
+                                                      : st.best_validation;
         sum.validation = true;
-        sum.validation_fitness = st.best_validation.fitness;
-        sum.validation_normalised = st.best_validation.normalised;
-        sum.validation_delivered = st.best_validation.delivered;
+        sum.validation_fitness = shown.fitness;
+        sum.validation_normalised = shown.normalised;
+        sum.validation_delivered = shown.delivered;
+        if (config.seed_tree) {
+          sum.seeded = true;
+          sum.seed_validation = st.validated.at(seed_text);
+        }
       } else if (!st.best || population[best].fitness > st.best->fitness) {
         take(best);
       }
@@ -460,8 +557,8 @@ RunOutcome runEvolution(const RunSettings& s) {
 
       // The order makes every kill point safe: state.xml, written last, says which generation
       // is complete; everything before it is rewritten identically on resume.
-      write(populationFileName(g), populationXml(population, g, sum.parsimony_c, seeds, validation_seeds, library));
-      if (improved) write("best.xml", bestXml(st, config.evals, config.validation_seeds, library));
+      write(populationFileName(g), populationXml(population, g, sum.parsimony_c, seeds, validation_seeds, final_seeds, library));
+      if (improved) write("best.xml", bestXml(st, config, library));
       write("generations.csv", csvText(st.csv_rows));
       st.generation = g;
       st.population = population;

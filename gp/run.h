@@ -7,6 +7,7 @@
 
 #include "gp/config.h"
 #include "gp/evaluation.h"
+#include "gp/final_validation.h"
 #include "gp/primitive_set.h"
 #include "gp/validation.h"
 
@@ -29,7 +30,14 @@ struct GenerationSummary {
   double validation_fitness = 0;     ///< the best so far (best.xml) on the validation seeds
   double validation_normalised = 0;
   double validation_delivered = 0;
-  std::uint64_t validation_evaluations = 0;  ///< validation simulations of the run so far
+  std::uint64_t validation_evaluations = 0;  ///< validation simulations of the run so far (final ones included)
+  // Not in generations.csv: for the progress line.
+  bool seeded = false;               ///< a seeded run that validates: the seed's figures below are set
+  Validated seed_validation;         ///< the seed tree on the validation seeds
+  bool finalised = false;            ///< the run is complete and best.xml is the final choice
+  int finalists = 0;                 ///< how many leaders the final validation compared
+  Validated final_runs;              ///< best.xml on the final seeds
+  std::optional<Validated> seed_final;  ///< the seed tree on the final seeds (a seeded run)
 };
 
 /// The header line of generations.csv (without the newline).
@@ -57,6 +65,10 @@ struct RunState {
   std::uint64_t validation_evaluations = 0;
   ValidationRecord validated;          ///< every genome validated so far
   Validated best_validation;           ///< best's validation figures (with validation)
+  // With final validation (gp/final_validation.h):
+  std::vector<Leader> leaders;         ///< the finalists so far
+  ValidationRecord final_validated;    ///< every leader simulated on the final seeds so far
+  int final_choice = -1;               ///< when the run is complete: best.xml is leaders[final_choice]
 };
 
 /// Reads DIR/state.xml; nullopt when there is none; an error message when it is unreadable.
@@ -98,7 +110,9 @@ struct RunOutcome {
 /// files of an uninterrupted run (the seconds column aside). Without `resume`, a folder that
 /// already holds a run is an error. With a budget, the run ends before the first generation
 /// whose simulations (N · n_evals, plus top · seeds validation runs) could take the run's total
-/// past it.
+/// past it. With final validation, the last generation of a complete run (its `generations`, or
+/// the last within the budget, which then keeps room for the final simulations) also simulates
+/// the leaders on the final seeds, and best.xml becomes the final choice.
 RunOutcome runEvolution(const RunSettings& settings);
 
 }  // namespace swarmbt::gp

@@ -46,4 +46,8 @@
   <!-- The two best distinct individuals of every generation are simulated again on 16 fixed
        validation seeds (each genome once); best.xml is the best of them on those. -->
   <validation top="2" seeds="16"/>
+  <!-- When the run is complete, the 4 genomes with the highest validation fitness (and a seeded
+       run's seed) are simulated on 32 seeds nothing was chosen on; best.xml is the best of
+       them over their 48 validation and final runs together. -->
+  <final_validation top="4" seeds="32"/>
 </evolution>

@@ -157,7 +157,7 @@ TEST(ConfigTest, ErrorsNameFileLineElementAndWhatWasExpected) {
                 "c.xml:3: /evolution/breeding: unknown attribute elitism (expected elite, crossover_fraction, "
                 "p_inner, p_param, p_point, p_subtree, p_insert, p_delete, insert, distinct, simplify)",
                 "c.xml:5: /evolution/mutation: unexpected element <mutation> (expected run, objective, scenario, "
-                "breeding, bloat, depth, primitives, validation, library, seed_tree)",
+                "breeding, bloat, depth, primitives, validation, final_validation, library, seed_tree)",
                 "c.xml:6: /evolution/run: <run> appears twice",
                 "c.xml:7: /evolution/primitives/extras: unexpected element <extras> (expected <functions>, "
                 "<terminals>, <entries>)",
