@@ -1,5 +1,6 @@
 #include "gp/config.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -254,6 +255,9 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
       a.choice("insert", c.insert, kInsertShapes);
       a.boolean("distinct", c.distinct);
       a.boolean("simplify", c.simplify);
+    } else if (name == "evaluation") {
+      Attributes a(*e, file, out);
+      a.boolean("lifetime", c.lifetime_fitness);
     } else if (name == "objective") {
       Attributes a(*e, file, out);
       a.choice("name", c.objective, kObjectives);
@@ -324,8 +328,8 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
     } else {
       out.push_back({file, e->GetLineNum(), "/evolution/" + name,
                      "unexpected element <" + name +
-                         "> (expected run, objective, scenario, breeding, bloat, depth, primitives, validation, "
-                         "final_validation, library, seed_tree)"});
+                         "> (expected run, evaluation, objective, scenario, breeding, bloat, depth, primitives, "
+                         "validation, final_validation, library, seed_tree)"});
     }
   }
   if (out.size() != before) return std::nullopt;
@@ -389,6 +393,7 @@ std::string writeConfigText(const GpConfig& c, const xml::BehaviourLibrary& libr
   s += "  <run generations=\"" + std::to_string(c.generations) + "\" population=\"" + std::to_string(c.population) +
        "\" evals=\"" + std::to_string(c.evals) + "\" threads=\"" + std::to_string(c.threads) + "\" seed=\"" +
        std::to_string(c.seed) + "\" budget=\"" + std::to_string(c.budget) + "\"/>\n";
+  if (c.lifetime_fitness) s += "  <evaluation lifetime=\"true\"/>\n";
   s += "  <objective name=\"" + c.objective + "\"/>\n";
   s += "  <scenario";
   if (!c.scenario_file.empty()) s += " file=\"" + bt::escapeXml(c.scenario_file) + "\"";
@@ -427,8 +432,7 @@ Genome prepareSeedTree(const XMLElement& body, const xml::BehaviourLibrary& libr
   tinyxml2::XMLDocument scratch;
   copyInlined(body, scratch);
   const XMLElement* top = scratch.RootElement();
-  const XMLElement* evolved = evolvedPart(*top);
-  Genome g(evolved ? *evolved : *top);
+  Genome g = unframed(*top).value_or(Genome(*top));
   g.canonicalise(library);
   return g;
 }
@@ -443,6 +447,24 @@ std::optional<Genome> readSeedTree(const std::string& path, const xml::Behaviour
     return std::nullopt;
   }
   return prepareSeedTree(*body, library);
+}
+
+std::vector<std::string> outsidePrimitives(const Genome& seed, const PrimitiveSet& set) {
+  std::set<std::string> known;
+  for (const Primitive& p : set.functions()) known.insert(p.name);
+  for (const Primitive& p : set.terminals()) known.insert(p.name);
+  std::vector<std::string> outside;
+  std::vector<const XMLElement*> stack{&seed.top()};  // depth first, children in order
+  while (!stack.empty()) {
+    const XMLElement* e = stack.back();
+    stack.pop_back();
+    if (!known.count(e->Name()) && std::find(outside.begin(), outside.end(), e->Name()) == outside.end())
+      outside.emplace_back(e->Name());
+    std::vector<const XMLElement*> children;
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) children.push_back(c);
+    stack.insert(stack.end(), children.rbegin(), children.rend());
+  }
+  return outside;
 }
 
 bool checkSeedTree(const Genome& seed, const GpConfig& config, const xml::BehaviourLibrary& library,

@@ -38,6 +38,10 @@ struct GpConfig {
   bool distinct = false;             ///< no two offspring of a generation alike (re-mutated until new)
   bool simplify = false;             ///< offspring simplified (simplification.h) before the size limit
 
+  // <evaluation lifetime="true">: an individual's fitness is the mean over all the simulations
+  // of its genome since it appeared (gp/fitness_memory.h), not just this generation's
+  bool lifetime_fitness = false;
+
   // <objective>: what the simulator scores (the app maps the name to a fitness function)
   std::string objective = "thesis";  ///< "thesis" (SPEC §10 F) or "task" (sim/task_objective.h)
 
@@ -105,13 +109,18 @@ bool checkConfig(const GpConfig& config, bt::Diagnostics& out, const std::string
 std::string writeConfigText(const GpConfig& config, const xml::BehaviourLibrary& library);
 
 /// The evolved part of a seed tree: the tree itself, or, for a framed controller, what is
-/// inside the frame. SubTree references are inlined (from the element's own document),
+/// inside the frame (gp/frame.h unframed: ReactiveFallback(Avoidance, a, b) gives
+/// ReactiveFallback(a, b)). SubTree references are inlined (from the element's own document),
 /// comments dropped, and the result canonicalised.
 Genome prepareSeedTree(const tinyxml2::XMLElement& body, const xml::BehaviourLibrary& library);
 
 /// Reads a seed tree file (any tree file `check` accepts) and prepares its main tree.
 std::optional<Genome> readSeedTree(const std::string& path, const xml::BehaviourLibrary& library,
                                    bt::Diagnostics& out);
+
+/// The node names of a seed tree that the primitive set does not have (each once, in the
+/// order they first appear): operators keep such nodes where they are but never make new ones.
+std::vector<std::string> outsidePrimitives(const Genome& seed, const PrimitiveSet& set);
 
 /// Checks a seed tree against the rules of the builder and the run's depth limit.
 bool checkSeedTree(const Genome& seed, const GpConfig& config, const xml::BehaviourLibrary& library,

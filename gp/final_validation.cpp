@@ -3,18 +3,13 @@
 #include <algorithm>
 #include <string>
 
-#include "bt/random.h"
-
 namespace swarmbt::gp {
 namespace {
 constexpr std::uint64_t kFinalStream = 0x66696e61;  // "fina"
 }  // namespace
 
 std::vector<std::uint64_t> finalSeeds(std::uint64_t master_seed, int count) {
-  const std::uint64_t base = bt::Rng::derive(master_seed, kFinalStream);
-  std::vector<std::uint64_t> seeds;
-  for (int k = 0; k < count; ++k) seeds.push_back(bt::Rng::derive(base, static_cast<std::uint64_t>(k)));
-  return seeds;
+  return seedStream(master_seed, kFinalStream, count);
 }
 
 void admitLeader(std::vector<Leader>& leaders, Leader candidate, int top, const xml::BehaviourLibrary& library) {

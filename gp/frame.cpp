@@ -21,15 +21,37 @@ xml::TreeDocument framedDocument(const Genome& genome, std::string file) {
   return xml::TreeDocument::fromElement(*framed, std::move(file));
 }
 
-const XMLElement* evolvedPart(const XMLElement& body) {
-  if (std::strcmp(body.Name(), kFrameTag) != 0) return nullptr;
+namespace {
+
+/// Whether `body` is a ReactiveFallback whose first child is a bare <Avoidance/> (a name label
+/// aside) and which has at least one more child.
+bool framed(const XMLElement& body) {
+  if (std::strcmp(body.Name(), kFrameTag) != 0) return false;
   const XMLElement* first = body.FirstChildElement();
-  const XMLElement* second = first ? first->NextSiblingElement() : nullptr;
-  if (!second || second->NextSiblingElement()) return nullptr;
-  if (std::strcmp(first->Name(), kFrameAvoidance) != 0 || first->FirstChildElement()) return nullptr;
+  if (!first || !first->NextSiblingElement()) return false;
+  if (std::strcmp(first->Name(), kFrameAvoidance) != 0 || first->FirstChildElement()) return false;
   for (const tinyxml2::XMLAttribute* a = first->FirstAttribute(); a; a = a->Next())
-    if (std::strcmp(a->Name(), "name") != 0) return nullptr;
-  return second;
+    if (std::strcmp(a->Name(), "name") != 0) return false;
+  return true;
+}
+
+}  // namespace
+
+const XMLElement* evolvedPart(const XMLElement& body) {
+  if (!framed(body)) return nullptr;
+  const XMLElement* second = body.FirstChildElement()->NextSiblingElement();
+  return second->NextSiblingElement() ? nullptr : second;
+}
+
+std::optional<Genome> unframed(const XMLElement& body) {
+  if (!framed(body)) return std::nullopt;
+  if (const XMLElement* only = evolvedPart(body)) return Genome(*only);
+  tinyxml2::XMLDocument scratch;
+  XMLElement* fallback = scratch.NewElement(kFrameTag);
+  scratch.InsertEndChild(fallback);
+  for (const XMLElement* c = body.FirstChildElement()->NextSiblingElement(); c; c = c->NextSiblingElement())
+    fallback->InsertEndChild(c->DeepClone(&scratch));
+  return Genome(*fallback);
 }
 
 }  // namespace swarmbt::gp

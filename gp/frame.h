@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 
 #include <tinyxml2.h>
@@ -25,5 +26,11 @@ xml::TreeDocument framedDocument(const Genome& genome, std::string file = {});
 /// If `body` is a framed controller (a ReactiveFallback of exactly two children, the first a
 /// bare <Avoidance/>), the evolved subtree inside it; else null.
 const tinyxml2::XMLElement* evolvedPart(const tinyxml2::XMLElement& body);
+
+/// The evolved part of a framed controller written with more than one node after the bare
+/// <Avoidance/> (ReactiveFallback(Avoidance, a, b, ...)): a ReactiveFallback of a, b, ..., which
+/// ticks them exactly as the frame did; with one node after it, that node (as evolvedPart).
+/// nullopt when `body` is not framed so.
+std::optional<Genome> unframed(const tinyxml2::XMLElement& body);
 
 }  // namespace swarmbt::gp

@@ -171,6 +171,13 @@ std::string stateXml(const RunState& st, const xml::BehaviourLibrary& library) {
                                    validationAttributes(l.validation, "validation_")),
                  "leader");
   s += recordXml(st.final_validated, "final_validated", library);
+  for (const auto& [text, life] : st.lifetimes) {
+    s += "  <lifetime runs=\"" + std::to_string(life.runs) + "\" fitness=\"" + exact(life.fitness) + "\" normalised=\"" +
+         exact(life.normalised) + "\" delivered=\"" + exact(life.delivered) + "\">\n";
+    std::string error;
+    s += Genome::parse(text, &error)->text(library, 2);
+    s += "  </lifetime>\n";
+  }
   s += "</evolution_state>\n";
   return s;
 }
@@ -329,6 +336,18 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
         return std::nullopt;
       }
       (name == "validated" ? st.validated : st.final_validated)[Genome(*top).text(library)] = v;
+    } else if (name == "lifetime") {
+      Lifetime life;
+      const XMLElement* top = e->FirstChildElement();
+      if (!readInt(*e, "runs", life.runs) || life.runs == 0 || !readDouble(*e, "fitness", life.fitness) ||
+          !readDouble(*e, "normalised", life.normalised) || !readDouble(*e, "delivered", life.delivered) || !top ||
+          top->NextSiblingElement())
+        return bad("line " + std::to_string(e->GetLineNum()) + ": a malformed <lifetime>");
+      if (std::string why2; !checkGenome(*top, library, path, &why2)) {
+        *error = why2;
+        return std::nullopt;
+      }
+      st.lifetimes[Genome(*top).text(library)] = life;
     } else if (name == "leader") {
       std::string why2;
       auto ind = readIndividual(*e, library, path, &why2);
@@ -470,9 +489,10 @@ RunOutcome runEvolution(const RunSettings& s) {
       }
       const std::vector<std::uint64_t> seeds = evaluationSeeds(config.seed, g, config.evals);
       if ((validating && overlaps(seeds, validation_seeds)) || overlaps(seeds, final_seeds))
-        return fail("generation " + std::to_string(g) + "'s evaluation seeds include a validation seed; "
-                    "choose another --seed");
+        return fail("generation " + std::to_string(g) + "'s evaluation seeds include a validation " +
+                    (overlaps(seeds, final_seeds) ? "or final " : "") + "seed; choose another --seed");
       st.evaluations += evaluatePopulation(population, s.fitness, seeds, config.threads, library, nullptr, s.farm);
+      if (config.lifetime_fitness) applyLifetimeFitness(population, st.lifetimes, config.evals, library);
 
       GenerationSummary sum;
       sum.generation = g;

@@ -8,6 +8,7 @@
 #include "gp/config.h"
 #include "gp/evaluation.h"
 #include "gp/final_validation.h"
+#include "gp/fitness_memory.h"
 #include "gp/primitive_set.h"
 #include "gp/validation.h"
 
@@ -65,6 +66,7 @@ struct RunState {
   std::uint64_t validation_evaluations = 0;
   ValidationRecord validated;          ///< every genome validated so far
   Validated best_validation;           ///< best's validation figures (with validation)
+  FitnessMemory lifetimes;             ///< with lifetime fitness: the last generation's genomes
   // With final validation (gp/final_validation.h):
   std::vector<Leader> leaders;         ///< the finalists so far
   ValidationRecord final_validated;    ///< every leader simulated on the final seeds so far

@@ -12,11 +12,15 @@ namespace {
 constexpr std::uint64_t kValidationStream = 0x76616c69;  // "vali"
 }  // namespace
 
-std::vector<std::uint64_t> validationSeeds(std::uint64_t master_seed, int count) {
-  const std::uint64_t base = bt::Rng::derive(master_seed, kValidationStream);
+std::vector<std::uint64_t> seedStream(std::uint64_t master_seed, std::uint64_t stream, int count) {
+  const std::uint64_t base = bt::Rng::derive(master_seed, stream);
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < count; ++k) seeds.push_back(bt::Rng::derive(base, static_cast<std::uint64_t>(k)));
   return seeds;
+}
+
+std::vector<std::uint64_t> validationSeeds(std::uint64_t master_seed, int count) {
+  return seedStream(master_seed, kValidationStream, count);
 }
 
 bool overlaps(std::span<const std::uint64_t> seeds, std::span<const std::uint64_t> validation) {

@@ -36,6 +36,10 @@ inline constexpr double kSeedReplacementZ = 3.0;
 /// Validation results by canonical genome text.
 using ValidationRecord = std::map<std::string, Validated>;
 
+/// `count` seeds derived from the master seed and a stream tag alone: the seeds of one purpose
+/// (validation, final validation), the same in every generation.
+std::vector<std::uint64_t> seedStream(std::uint64_t master_seed, std::uint64_t stream, int count);
+
 /// The validation seeds of a run: `count` seeds derived from the master seed alone (a stream
 /// of their own), the same in every generation.
 std::vector<std::uint64_t> validationSeeds(std::uint64_t master_seed, int count);

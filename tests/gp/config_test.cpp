@@ -156,8 +156,8 @@ TEST(ConfigTest, ErrorsNameFileLineElementAndWhatWasExpected) {
                 "c.xml:3: /evolution/breeding: p_inner must be a number in [0.000, 1.000], got \"1.5\"",
                 "c.xml:3: /evolution/breeding: unknown attribute elitism (expected elite, crossover_fraction, "
                 "p_inner, p_param, p_point, p_subtree, p_insert, p_delete, insert, distinct, simplify)",
-                "c.xml:5: /evolution/mutation: unexpected element <mutation> (expected run, objective, scenario, "
-                "breeding, bloat, depth, primitives, validation, final_validation, library, seed_tree)",
+                "c.xml:5: /evolution/mutation: unexpected element <mutation> (expected run, evaluation, objective, "
+                "scenario, breeding, bloat, depth, primitives, validation, final_validation, library, seed_tree)",
                 "c.xml:6: /evolution/run: <run> appears twice",
                 "c.xml:7: /evolution/primitives/extras: unexpected element <extras> (expected <functions>, "
                 "<terminals>, <entries>)",
@@ -235,6 +235,49 @@ TEST(SeedTreeTest, AFramedControllerLosesItsFrame) {
   EXPECT_EQ(test_support::countElements(seed->top(), "Avoidance"), 0);
   EXPECT_EQ(seed->size(), 15);
   EXPECT_TRUE(gp::checkSeedTree(*seed, gp::thesisConfig(), library(), out)) << bt::formatAll(out);
+}
+
+TEST(SeedTreeTest, AFrameWithSeveralNodesAfterAvoidanceIsRecognised) {
+  // ReactiveFallback(Avoidance, a, b) ticks like ReactiveFallback(Avoidance, ReactiveFallback(a, b)):
+  // the genome is the inner fallback, and no second Avoidance is evolved.
+  const char* text =
+      "<root><BehaviorTree ID=\"Main\"><ReactiveFallback><Avoidance name=\"safe\"/>"
+      "<ReactiveSequence><Item arg0=\"2\"/><Position/></ReactiveSequence><Exploration/></ReactiveFallback>"
+      "</BehaviorTree></root>\n";
+  bt::Diagnostics out;
+  const auto doc = xml::readTreeText(text, "s.xml", library(), out);
+  ASSERT_TRUE(doc) << bt::formatAll(out);
+  const gp::Genome seed = gp::prepareSeedTree(*doc->mainBody(), library());
+  EXPECT_EQ(seed.text(library()),
+            "<ReactiveFallback>\n"
+            "  <ReactiveSequence>\n"
+            "    <Item arg0=\"2.000\"/>\n"
+            "    <Position/>\n"
+            "  </ReactiveSequence>\n"
+            "  <Exploration/>\n"
+            "</ReactiveFallback>\n");
+  // Avoidance with a child, or not first, is no frame: the tree is kept whole.
+  const auto other = xml::readTreeText(
+      "<root><BehaviorTree ID=\"Main\"><ReactiveFallback><Stop/><Avoidance/><Home/></ReactiveFallback>"
+      "</BehaviorTree></root>\n",
+      "t.xml", library(), out);
+  ASSERT_TRUE(other) << bt::formatAll(out);
+  EXPECT_EQ(test_support::countElements(gp::prepareSeedTree(*other->mainBody(), library()).top(), "Avoidance"), 1);
+}
+
+TEST(SeedTreeTest, NodesOutsideThePrimitiveSetAreNamedOnceInOrder) {
+  bt::Diagnostics out;
+  auto config = gp::readConfigFile(kSource + "/examples/gp/deliver.xml", out);
+  ASSERT_TRUE(config) << bt::formatAll(out);
+  const auto set = gp::PrimitiveSet::make(config->primitives, library(), out);
+  ASSERT_TRUE(set) << bt::formatAll(out);
+  const auto reference = gp::readSeedTree(kSource + "/examples/controllers/transport.xml", library(), out);
+  ASSERT_TRUE(reference) << bt::formatAll(out);
+  EXPECT_EQ(gp::outsidePrimitives(*reference, *set),
+            (std::vector<std::string>{"Ifprob", "Mulav", "Ifsect", "Sequence", "Repeat"}));
+  const auto seed = gp::readSeedTree(kSource + "/examples/gp/seed.xml", library(), out);
+  ASSERT_TRUE(seed) << bt::formatAll(out);
+  EXPECT_TRUE(gp::outsidePrimitives(*seed, *set).empty());
 }
 
 TEST(SeedTreeTest, ABareTreeIsKeptAndSubTreesAreInlined) {

@@ -188,6 +188,21 @@ TEST(EvolveCommandTest, StartsFromASeedTree) {
             std::string::npos);
 }
 
+TEST(EvolveCommandTest, WarnsOfSeedTreeNodesOutsideThePrimitiveSet) {
+  const fs::path dir = freshDir("cli_seed_outside");
+  const Result r = evolve("--config " + kData + "/tiny_behaviours.xml --seed-tree " + std::string(SWARMBT_SOURCE_DIR) +
+                          "/examples/controllers/transport.xml --out " + dir.string() + " --generations 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("evolve: warning: the seed tree uses Ifprob, Mulav, Ifsect, Sequence, Repeat, which the "
+                       "primitive set does not have: the operators keep them where they are but never make new ones\n"),
+            std::string::npos)
+      << r.err;
+  const Result clean = evolve("--config " + kData + "/tiny_behaviours.xml --seed-tree " + std::string(SWARMBT_SOURCE_DIR) +
+                              "/examples/gp/seed.xml --out " + freshDir("cli_seed_inside").string() + " --generations 1");
+  ASSERT_EQ(clean.status, 0) << clean.err;
+  EXPECT_EQ(clean.err.find("warning"), std::string::npos) << clean.err;
+}
+
 TEST(EvolveCommandTest, ErrorsAreOneLineWithExitStatusOne) {
   const fs::path dir = freshDir("cli_errors");
   Result r = evolve("--config " + kData + "/tiny.xml --out " + (dir / "fresh").string() + " --generations 1");

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
 #include <set>
 
 #include "gp/frame.h"
@@ -248,6 +249,39 @@ TEST(FinalValidatedRun, OneAndTwoThreadsAResumeAndAnExtensionGiveTheSameRun) {
   EXPECT_EQ(evolvedText(extended / "best.xml"), evolvedText(one / "best.xml"));
   EXPECT_NE(a.at("state.xml").find("<leader "), std::string::npos);
   EXPECT_NE(a.at("state.xml").find("<final_validated "), std::string::npos);
+}
+
+/// A complete final-validated run (with lifetime fitness) whose state.xml had `from` replaced
+/// by `to` once, resumed for one more generation.
+gp::RunOutcome resumeTampered(const std::string& name, const std::string& from, const std::string& to) {
+  const fs::path dir = freshDir(name);
+  gp::GpConfig c = finalConfig(2, 1);
+  c.lifetime_fitness = true;
+  EXPECT_TRUE(run(dir, c, false).ok);
+  const std::string state = readFile(dir / "state.xml");
+  const std::string tampered = std::regex_replace(state, std::regex(from), to, std::regex_constants::format_first_only);
+  EXPECT_NE(tampered, state) << "the pattern matched nothing";
+  test_support::writeFile(dir / "state.xml", tampered);
+  c.generations = 3;
+  return run(dir, c, true);
+}
+
+TEST(FinalValidatedRun, AHostileStateIsAnErrorNamingWhat) {
+  auto out = resumeTampered("final_choice", "final_choice=\"[0-9]+\"", "final_choice=\"7\"");
+  EXPECT_FALSE(out.ok);
+  EXPECT_NE(out.error.find("state.xml: final_choice does not name one of its leaders"), std::string::npos) << out.error;
+  out = resumeTampered("final_leader", "<leader ([^>]*)validation_fitness=\"[^\"]*\"", "<leader $1validation_fitness=\"nan\"");
+  EXPECT_FALSE(out.ok);
+  EXPECT_TRUE(std::regex_search(out.error, std::regex("state\\.xml: line [0-9]+: a malformed <leader>"))) << out.error;
+  out = resumeTampered("final_record", "<final_validated fitness=\"[^\"]*\"", "<final_validated fitness=\"x\"");
+  EXPECT_FALSE(out.ok);
+  EXPECT_TRUE(std::regex_search(out.error, std::regex("line [0-9]+: a malformed <final_validated>"))) << out.error;
+  out = resumeTampered("final_lifetime", "<lifetime runs=\"[0-9]+\"", "<lifetime runs=\"0\"");
+  EXPECT_FALSE(out.ok);
+  EXPECT_TRUE(std::regex_search(out.error, std::regex("line [0-9]+: a malformed <lifetime>"))) << out.error;
+  out = resumeTampered("final_missing", "  <final_validated [^>]*>[\\s\\S]*?</final_validated>\n", "");
+  EXPECT_FALSE(out.ok);
+  EXPECT_NE(out.error.find("a leader of the final choice has no final figures"), std::string::npos) << out.error;
 }
 
 TEST(FinalValidationConfig, IsReadWrittenAndChecked) {
