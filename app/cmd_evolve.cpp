@@ -249,9 +249,8 @@ int runEvolve(const EvolveOptions& o, [[maybe_unused]] MpiSession* mpi) {
     std::string names;
     for (const auto& n : outside) names += (names.empty() ? "" : ", ") + n;
     if (!outside.empty())
-      std::cerr << "evolve: warning: the seed tree uses " << names
-                << ", which the primitive set does not have"
-                << ": the operators keep them where they are but never make new ones\n";
+      std::cerr << "evolve: warning: the seed tree uses " << names << ", which the primitive set does not have: "
+                << "the operators keep them where they are but never make new ones\n";
   }
 
   const auto start = std::chrono::steady_clock::now();
