@@ -90,21 +90,7 @@ TEST(FinalChoice, TheHighestMeanOverValidationAndFinalRunsTogether) {
 }
 
 gp::GpConfig finalConfig(int generations, int threads) {
-  gp::GpConfig c = gp::thesisConfig();
-  c.generations = generations;
-  c.population = 12;
-  c.evals = 3;
-  c.threads = threads;
-  c.seed = 17;
-  c.elite = 2;
-  c.init_depth_min = 1;
-  c.init_depth_max = 3;
-  c.p_insert = 0.3;
-  c.distinct = true;
-  c.parsimony = "none";
-  c.max_size = 25;
-  c.validation_top = 2;
-  c.validation_seeds = 4;
+  gp::GpConfig c = test_support::smallValidatedConfig(generations, threads);
   c.final_top = 3;
   c.final_seeds = 6;
   return c;

@@ -65,6 +65,30 @@ inline gp::FitnessResult stubFitness(const tinyxml2::XMLElement& controller, std
   return {f, (f + 3.0) / 9.0, countElements(controller, "Home") > 0 ? 1.0 : 0.0};
 }
 
+/// A small validated run of the thesis primitive set for the stub fitness: 12 individuals, 3
+/// simulations each, insertion and deletion, distinct offspring, a size limit, the top 2 of each
+/// generation validated on 4 seeds.
+inline gp::GpConfig smallValidatedConfig(int generations, int threads) {
+  gp::GpConfig c = gp::thesisConfig();
+  c.generations = generations;
+  c.population = 12;
+  c.evals = 3;
+  c.threads = threads;
+  c.seed = 91;
+  c.elite = 2;
+  c.init_depth_min = 1;
+  c.init_depth_max = 3;
+  c.p_subtree = 0.3;
+  c.p_insert = 0.3;
+  c.p_delete = 0.2;
+  c.distinct = true;
+  c.parsimony = "none";
+  c.max_size = 25;
+  c.validation_top = 2;
+  c.validation_seeds = 4;
+  return c;
+}
+
 /// A generations.csv text (or state.xml's <row>s) with the seconds column (the 10th) blanked.
 inline std::string withoutSecondsColumn(const std::string& text) {
   std::string out;

@@ -115,24 +115,8 @@ TEST(ClearlyBetter, NeedsThePairedDifferenceToExceedZStandardErrors) {
 }
 
 gp::GpConfig validatingConfig(int generations, int threads, bool simplify = false) {
-  gp::GpConfig c = gp::thesisConfig();
+  gp::GpConfig c = test_support::smallValidatedConfig(generations, threads);
   c.simplify = simplify;
-  c.generations = generations;
-  c.population = 12;
-  c.evals = 3;
-  c.threads = threads;
-  c.seed = 91;
-  c.elite = 2;
-  c.init_depth_min = 1;
-  c.init_depth_max = 3;
-  c.p_subtree = 0.3;
-  c.p_insert = 0.3;
-  c.p_delete = 0.2;
-  c.distinct = true;
-  c.parsimony = "none";
-  c.max_size = 25;
-  c.validation_top = 2;
-  c.validation_seeds = 4;
   return c;
 }
 
