@@ -143,11 +143,14 @@ TEST(MpiEvolve, AKilledWorkerIsReportedAndResumeFinishesTheRun) {
   int status = 0;
   ASSERT_EQ(::waitpid(job, &status, 0), job);
   EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-  EXPECT_NE(readFile(err).find("swarmbt evolve: the MPI job was stopped (a rank died, or the launcher was interrupted); "
-                               "every finished generation is saved in " +
-                               killed.string() + ": continue with --resume"),
-            std::string::npos)
-      << readFile(err);
+  // Rank 0 says what happened when the launcher stops it with SIGTERM. Open MPI may instead tear
+  // the job down before rank 0's last line is forwarded; then its own notice names the dead rank.
+  const std::string said = readFile(err);
+  EXPECT_TRUE(said.find("swarmbt evolve: the MPI job was stopped (a rank died, or the launcher was interrupted); "
+                        "every finished generation is saved in " +
+                        killed.string() + ": continue with --resume") != std::string::npos ||
+              said.find("process rank 1 with PID") != std::string::npos)
+      << said;
   ASSERT_EQ(run({kExe, "evolve", "--out", killed.string(), "--resume", "--threads", "2"}), 0);
   expectSameRun(local, killed, generations);
 }
