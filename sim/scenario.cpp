@@ -510,6 +510,10 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
     } else if (tag == "Physics") {
       rd.onlyAttributes(e, path, {"free"});
       rd.choice(e, path, "free", "box2d", "direct", s.direct_free_robots);
+    } else if (tag == "Model") {  // sim/model_settings.cpp
+      bt::Diagnostics found;
+      readModelElement(*e, file, path, s.model, found);
+      for (bt::Diagnostic& d : found) rd.error(e, d.path, std::move(d.message));
     } else if (tag == "Noise" || tag == "Failures" || tag == "Task") {  // sim/noise_model.cpp
       if (tag == "Failures") at.failures = e->GetLineNum();
       bt::Diagnostics found;
@@ -537,7 +541,7 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
     } else {
       rd.error(e, path,
                "unknown element <" + tag +
-                   "> (expected <Arena>, <Nest>, <Robots>, <Times>, <Agreement>, <Physics>, <Noise>, <Failures>, <Task>, "
+                   "> (expected <Arena>, <Nest>, <Robots>, <Times>, <Agreement>, <Physics>, <Model>, <Noise>, <Failures>, <Task>, "
                    "<Load>, "
                    "<LoadGrid> or <LoadScatter>)");
     }
@@ -572,6 +576,7 @@ std::string writeScenarioText(const Scenario& s) {
   t += "  <Times explore=\"" + n(s.t_explore_s) + "\" control=\"" + n(s.t_sim_s) + "\"/>\n";
   if (s.flood_all_loads) t += "  <Agreement flooding=\"all\"/>\n";
   if (s.direct_free_robots) t += "  <Physics free=\"direct\"/>\n";
+  t += s.model.text();
   t += noiseScenarioText(s);
   for (const LoadSpec& l : s.loads)
     t += "  <Load porters=\"" + std::to_string(l.porters) + "\" x=\"" + n(l.x_m) + "\" y=\"" + n(l.y_m) +

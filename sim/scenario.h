@@ -7,6 +7,7 @@
 
 #include "bt/diagnostic.h"
 #include "bt/vec2.h"
+#include "sim/model_settings.h"
 #include "sim/noise_model.h"
 
 namespace swarmbt::sim {
@@ -52,6 +53,9 @@ struct Scenario {
   /// carry nothing and are clear of everything are moved by the simulator with Box2D's
   /// arithmetic instead of one Box2D island each. false: every robot is stepped by Box2D.
   bool direct_free_robots = false;
+  /// The robot model's optional settings (`<Model>`, sim/model_settings.h), fixed or drawn per
+  /// run; none by default (SPEC's model).
+  ModelChoices model;
 
   /// Whether the porters of an m-porter load agree by flooding (else by SPEC §8 directly).
   bool floods(int porters) const { return flood_all_loads || porters >= kFloodedPorters; }

@@ -28,12 +28,14 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 }  // namespace
 
-World::World(const Scenario& scenario, std::uint64_t seed) : scenario_(scenario) {
+World::World(const Scenario& scenario, std::uint64_t seed)
+    : scenario_(scenario), model_(scenario.model.settingsOfRun(seed)), waitSteps_(model_.platformWaitSteps()) {
   build(randomPlacement(scenario, seed));
   setUpNoise(seed);
 }
 
-World::World(const Scenario& scenario, const std::vector<RobotPlacement>& robots) : scenario_(scenario) {
+World::World(const Scenario& scenario, const std::vector<RobotPlacement>& robots)
+    : scenario_(scenario), model_(scenario.model.settingsOfRun(scenario.seed)), waitSteps_(model_.platformWaitSteps()) {
   scenario_.robots = static_cast<int>(robots.size());
   build(robots);
   setUpNoise(scenario_.seed);
@@ -248,7 +250,7 @@ void World::communicate() {
       for (const std::uint32_t j : neighbours(i))
         if (robots_[j].state.load_seen == l) ++count;
     }
-    group[i] = (l != 0 && count >= robots_[i].multiplicity) ? l : 0;
+    group[i] = directGroup(s.group, l, count, robots_[i].multiplicity);
   }
   for (std::size_t i = 0; i < n; ++i) robots_[i].state.group = group[i];
   if (anyFloodedLoad_) agreeByFlooding(flooded, [this](std::size_t i) { return neighbours(i); });
@@ -278,13 +280,16 @@ void World::communicate() {
 void World::act() {
   // Platforms, a load at a time: its porters move their platforms together or not at all.
   // A resting load's group (platform down, g = its id), counted in one pass over the robots.
+  // With a platform wait (world_model.cpp) a porter is ready once its p_goal has held long enough.
+  const bool waits = waitSteps_ > 0;
+  if (waits) countPlatformHolds();
   std::vector<std::size_t> members(loads_.size(), 0);
   std::vector<unsigned char> allLift(loads_.size(), 1);
   for (const Robot& r : robots_)
     if (!r.state.platform_up && r.state.group > 0 && static_cast<std::size_t>(r.state.group) <= loads_.size()) {
       const std::size_t k = static_cast<std::size_t>(r.state.group) - 1;  // load ids are 1..k in order
       ++members[k];
-      allLift[k] = allLift[k] && r.state.pgoal > 0.0;
+      allLift[k] = allLift[k] && r.state.pgoal > 0.0 && (!waits || platformReady(r));
     }
   for (std::size_t k = 0; k < loads_.size(); ++k) {
     Load& l = loads_[k];
@@ -293,7 +298,10 @@ void World::act() {
       if (members[k] == static_cast<std::size_t>(l.state.geometry.porters) && allLift[k]) lift(k);
     } else if (l.state.status == LoadStatus::Carried) {
       bool allLower = true;
-      for (int p : l.state.porters) allLower = allLower && robots_[static_cast<std::size_t>(p)].state.pgoal < 0.0;
+      for (int p : l.state.porters) {
+        const Robot& r = robots_[static_cast<std::size_t>(p)];
+        allLower = allLower && r.state.pgoal < 0.0 && (!waits || platformReady(r));
+      }
       if (allLower) lower(k);
     }
   }
@@ -316,6 +324,7 @@ void World::lift(std::size_t k) {
     l.joints.push_back(world_->CreateJoint(&jd));
     r.state.platform_up = true;
     r.state.carrying = static_cast<int>(k);
+    r.platformHold = 0;
     l.state.porters.push_back(static_cast<int>(i));
   }
   l.state.status = LoadStatus::Carried;
@@ -333,6 +342,7 @@ void World::lower(std::size_t k) {
     Robot& r = robots_[static_cast<std::size_t>(p)];
     r.state.platform_up = false;
     r.state.carrying = -1;
+    r.platformHold = 0;
     for (const bt::Vec2& m : scenario_.nest_markers)
       atNest = atNest || fastLength(r.state.position_m - m) <= scenario_.nest_radius_m;
   }

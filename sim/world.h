@@ -11,6 +11,7 @@
 #include "sim/free_flight.h"
 #include "sim/load_geometry.h"
 #include "sim/message_channel.h"
+#include "sim/model_settings.h"
 #include "sim/noise_draws.h"
 #include "sim/percept.h"
 #include "sim/rotation.h"
@@ -130,6 +131,8 @@ class World {
 
   /// Whether robot i has failed (docs/noise.md, "Failures"): it no longer senses, decides,
   /// sends or drives; it still collides and, if it was carrying, still holds its load.
+  /// The model settings of this run (the scenario's `<Model>`, drawn for this run's seed).
+  const ModelSettings& model() const { return model_; }
   bool failed(std::size_t i) const { return !failed_.empty() && failed_[i] != 0; }
   /// The control step robot i fails at (counted like steps()), or −1 if it never does; known
   /// once the scoring has begun.
@@ -159,6 +162,7 @@ class World {
     int multiplicity = 0;                                   // m of the load seen
     int messageLoad = 0;                                    // l of the last broadcast message
     int point = -1;  // lifting point of the flooded agreement it votes for (kept while carrying)
+    int platformHold = 0;  // control steps its p_goal has been non-zero in a group (platform wait)
     bool headingKnown = false;           // heading_rad and fromHeading are of the velocity whose
     std::uint64_t headingVelocity = 0;   // b2Vec2 bits these are (sense: computed once per velocity)
     Percept percept;
@@ -197,7 +201,11 @@ class World {
   void communicateImperfect();
   bt::Vec2 noisyTarget(std::size_t i, bt::Vec2 target_mps);
   bt::Vec2 forceNoise(std::size_t i);
-  void indexLoads();         // loadGrid_ from the loads' current poses
+  void indexLoads();
+  // Model settings (world_model.cpp, sim/model_settings.h).
+  int directGroup(int current, int l, int count, int m) const;  // the group id under the direct rule
+  void countPlatformHolds();
+  bool platformReady(const Robot& r) const;         // loadGrid_ from the loads' current poses
   // Free flight (`<Physics free="direct"/>`, world_free_flight.cpp): physics() for it.
   void physicsWithFreeFlight();
   void chooseFreeRobots();
@@ -207,6 +215,8 @@ class World {
   void readPoses();                    // the robots' and carried loads' poses after the physics
 
   Scenario scenario_;
+  ModelSettings model_;  // the scenario's model settings for this run
+  int waitSteps_ = 0;    // model_.platformWaitSteps()
   std::unique_ptr<b2World> world_;
   b2Body* walls_ = nullptr;
   std::array<b2Fixture*, 4> wallFixtures_{};  // west, east, south, north

@@ -145,7 +145,7 @@ void World::communicateImperfect() {
       for (const MessageChannel::Received& m : channel_.inbox(i))
         if ((m.fresh ? robots_[m.from].state.load_seen : m.message.load) == l) ++count;
     }
-    group[i] = (l != 0 && count >= robots_[i].multiplicity) ? l : 0;
+    group[i] = directGroup(s.group, l, count, robots_[i].multiplicity);
   }
   for (std::size_t i = 0; i < n; ++i) robots_[i].state.group = group[i];
   if (anyFloodedLoad_) agreeByFlooding(flooded, [this](std::size_t i) { return channel_.freshFrom(i); });

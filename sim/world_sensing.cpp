@@ -163,7 +163,9 @@ void World::sense() {
     p.nest_seen = best <= kCameraRange_m;
     p.nest_range_m = p.nest_seen ? best : 0.0;
     if (p.nest_seen) {
-      const double dNest = std::max(best - scenario_.nest_radius_m + 2.0 * kRobotRadius_m + 0.1, 0.0);
+      // SPEC's d_nest, or the centre distance less the model's home offset (sim/model_settings.h).
+      const double dNest = model_.home_offset_m > 0 ? std::max(best - model_.home_offset_m, 0.0)
+                                                    : std::max(best - scenario_.nest_radius_m + 2.0 * kRobotRadius_m + 0.1, 0.0);
       const bt::Vec2 dir = best > 0 ? (1.0 / best) * toMarker : bt::Vec2{};
       p.vhome = toHeading(dNest * dir);
     } else {
@@ -279,7 +281,8 @@ void World::senseCamera(std::size_t i) {
     for (std::size_t q = 0; q < l.liftingPoints.size(); ++q) {
       const bt::Vec2 d = l.liftingPoints[q] - s.position_m;
       const double range = fastLength(d);
-      const bool touches = touchesCamera(r.toBody(d), kLiftMarkerRadius_m);
+      // SPEC's square camera, or the model's lifting-point radius (sim/model_settings.h).
+      const bool touches = model_.lift_radius_m > 0 ? range < model_.lift_radius_m : touchesCamera(r.toBody(d), kLiftMarkerRadius_m);
       if (touches && (!onMarker || range < nearestRange)) {
         onMarker = true;
         nearestPoint = static_cast<int>(q);

@@ -159,7 +159,7 @@ TEST(Scenario, ErrorsNameFileLineAndElement) {
             "unknown_parts.xml:1: /Scenario: unknown attribute seeds (expected name, seed)\n"
             "unknown_parts.xml:2: /Scenario/Arena: unknown attribute hieght (expected width, height)\n"
             "unknown_parts.xml:3: /Scenario/Robot: unknown element <Robot> (expected <Arena>, <Nest>, <Robots>, "
-            "<Times>, <Agreement>, <Physics>, <Noise>, <Failures>, <Task>, <Load>, <LoadGrid> or <LoadScatter>)\n");
+            "<Times>, <Agreement>, <Physics>, <Model>, <Noise>, <Failures>, <Task>, <Load>, <LoadGrid> or <LoadScatter>)\n");
 }
 
 TEST(Scenario, GeometryErrors) {
