@@ -32,7 +32,9 @@ std::optional<double> parseValue(const std::string& name, const std::string& tex
 double maximumOf(const std::string& name) {
   if (name == "platform_wait") return 5.0;
   if (name == "home_offset") return 2.0;
-  if (name == "lift_radius") return 0.05;  // within the camera square's reach: the load index needs no wider search
+  if (name == "camera_length" || name == "camera_width") return 0.35;  // the load index's reach (world_sensing.cpp)
+  if (name == "lift_radius") return 0.05;
+  if (name == "load_turn") return 3.2;  // a little more than π  // within the camera square's reach: the load index needs no wider search
   return 1.0;
 }
 
@@ -60,7 +62,10 @@ struct Field {
 constexpr Field kFields[] = {{"platform_wait", &ModelChoices::platform_wait},
                              {"group", &ModelChoices::exact_group},
                              {"home_offset", &ModelChoices::home_offset},
-                             {"lift_radius", &ModelChoices::lift_radius}};
+                             {"lift_radius", &ModelChoices::lift_radius},
+                             {"camera_length", &ModelChoices::camera_length},
+                             {"camera_width", &ModelChoices::camera_width},
+                             {"load_turn", &ModelChoices::load_turn}};
 
 void apply(ModelSettings& s, const char* name, double v) {
   const std::string n = name;
@@ -68,6 +73,10 @@ void apply(ModelSettings& s, const char* name, double v) {
   else if (n == "group") s.exact_group = v != 0;
   else if (n == "home_offset") s.home_offset_m = v;
   else if (n == "lift_radius") s.lift_radius_m = v;
+
+  else if (n == "camera_length") s.camera_length_m = v;
+  else if (n == "camera_width") s.camera_width_m = v;
+  else if (n == "load_turn") s.load_turn_rad = v;
 }
 
 }  // namespace
@@ -164,7 +173,7 @@ bool readModelElement(const tinyxml2::XMLElement& e, const std::string& file, co
     for (const Field& f : kFields)
       if (name == f.name) field = &f;
     if (field == nullptr) {
-      report("unknown attribute " + bt::quoted(name) + " (expected platform_wait, group, home_offset, lift_radius, draw)");
+      report("unknown attribute " + bt::quoted(name) + " (expected platform_wait, group, home_offset, lift_radius, camera_length, camera_width, load_turn, draw)");
       continue;
     }
     std::string problem;
@@ -174,7 +183,7 @@ bool readModelElement(const tinyxml2::XMLElement& e, const std::string& file, co
     else
       model.*(field->choice) = std::move(c);
   }
-  if (ok && !model.any()) report("<Model> sets nothing (expected platform_wait, group, home_offset or lift_radius)");
+  if (ok && !model.any()) report("<Model> sets nothing (expected platform_wait, group, home_offset, lift_radius, camera_length, camera_width or load_turn)");
   return ok;
 }
 

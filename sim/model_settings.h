@@ -33,6 +33,13 @@ struct ModelSettings {
   /// centre is within this of the marker. 0: SPEC §7's 0.08 m square. The thesis simulator
   /// uses 0.05 m.
   double lift_radius_m = 0;
+  /// The platform camera's rectangle, metres along the body's x and y axes. 0: SPEC §7's
+  /// 0.08 m square. The thesis simulator's camera sees 0.14 m x 0.2425 m of the load's bottom.
+  double camera_length_m = 0;
+  /// Radians added to every load's start angle (the loads are not checked again for overlap).
+  /// The thesis simulator's loads point at the nest: SPEC's turned by π/2.
+  double load_turn_rad = 0;
+  double camera_width_m = 0;
 
   bool operator==(const ModelSettings&) const = default;
   /// Control steps of the platform wait (the time rounded to whole 0.1 s steps).
@@ -50,10 +57,10 @@ struct SettingChoice {
 /// The `<Model>` element: the choices of every setting given, and how many of the varying
 /// settings a run draws (the others keep SPEC's value in that run).
 struct ModelChoices {
-  std::optional<SettingChoice> platform_wait, exact_group, home_offset, lift_radius;
+  std::optional<SettingChoice> platform_wait, exact_group, home_offset, lift_radius, camera_length, camera_width, load_turn;
   int draw = 0;  ///< 0: every varying setting is drawn in every run; k: k of them, chosen per run
 
-  bool any() const { return platform_wait || exact_group || home_offset || lift_radius; }
+  bool any() const { return platform_wait || exact_group || home_offset || lift_radius || camera_length || camera_width || load_turn; }
   bool varies() const;
   /// The settings of the run with this seed (stream derive(seed, "MODEL")); without any
   /// varying setting, the fixed values, drawing nothing.

@@ -44,14 +44,22 @@ std::vector<LoadSpec> gridLoads(const LoadGridSpec& g) {
 int scatterLoads(const LoadScatterSpec& sc, const Scenario& s, std::vector<LoadSpec>& loads) {
   bt::Rng rng(bt::Rng::derive(sc.seed, kLoadScatterStream + sc.ordinal));
   const Region a = s.arena();
-  auto radius = [](int porters) { return loadGeometry(porters).circumradius_m; };
-  std::vector<double> radii;  // of the loads already there
-  for (const LoadSpec& l : loads) radii.push_back(l.porters >= 2 && l.porters <= 4 ? radius(l.porters) : 0.0);
-  const LoadGeometry geometry[3] = {loadGeometry(2), loadGeometry(3), loadGeometry(4)};
+  // One geometry per porter count the scenario reader accepts (2..8), frames included; a
+  // count outside it (never passed by the reader) places nothing.
+  std::vector<LoadGeometry> geometry;
+  for (int n = kMinPorters; n <= kMaxPorters; ++n) geometry.push_back(loadGeometry(n));
+  auto geometryOf = [&](int porters) -> const LoadGeometry* {
+    return porters >= kMinPorters && porters <= kMaxPorters ? &geometry[static_cast<std::size_t>(porters - kMinPorters)]
+                                                            : nullptr;
+  };
+  std::vector<double> radii;  // of the loads already there, whatever their porter count
+  for (const LoadSpec& l : loads) radii.push_back(geometryOf(l.porters) ? geometryOf(l.porters)->circumradius_m : 0.0);
   for (int k = 0; k < sc.count; ++k) {
     LoadSpec l;
     l.porters = sc.porters[static_cast<std::size_t>(k) % sc.porters.size()];
-    const LoadGeometry& g = geometry[l.porters - 2];
+    const LoadGeometry* known = geometryOf(l.porters);
+    if (known == nullptr) return k;
+    const LoadGeometry& g = *known;
     bool placed = false;
     for (int draw = 0; draw < kScatterDraws && !placed; ++draw) {
       l.x_m = rng.uniform(sc.region.xmin_m, sc.region.xmax_m);

@@ -45,6 +45,7 @@ World::~World() = default;
 
 void World::build(const std::vector<RobotPlacement>& placements) {
   static_cast<void>(box2dClockOff());  // links sim/box2d_timer.cpp: no profiling clock in Step
+  setUpPlatformCamera();  // world_model.cpp
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetContinuousPhysics(false);  // 0.2 m/s at 30 Hz: no tunnelling through solid walls
 
@@ -102,8 +103,8 @@ void World::build(const std::vector<RobotPlacement>& placements) {
     r.state.heading_rad = bt::wrapAngle(p.theta_rad);
     for (int j = 0; j < kProxSensors; ++j)
       r.sensorDirection[j] = bt::Vec2::polar(1.0, p.theta_rad + std::numbers::pi * j / 8.0);
-    const double c = kPlatformCameraHalf_m;
-    const bt::Vec2 corners[4] = {{-c, -c}, {c, -c}, {c, c}, {-c, c}};
+    const double cx = cameraHalfX_, cy = cameraHalfY_;
+    const bt::Vec2 corners[4] = {{-cx, -cy}, {cx, -cy}, {cx, cy}, {-cx, cy}};
     for (int k = 0; k < 4; ++k) r.cameraCorner[k] = corners[k].rotated(p.theta_rad);
     r.toBody = Rotation(-p.theta_rad);
     r.fromHeading = Rotation(r.state.heading_rad);
@@ -123,7 +124,7 @@ void World::build(const std::vector<RobotPlacement>& placements) {
     l.state.id = static_cast<int>(k) + 1;
     l.state.geometry = loadGeometry(spec.porters);
     l.state.position_m = {spec.x_m, spec.y_m};
-    l.state.angle_rad = spec.angle_rad;
+    l.state.angle_rad = startAngle(spec);
     l.state.x_initial_m = spec.x_m;
     l.state.position_initial_m = l.state.position_m;
     l.state.cover_s.assign(static_cast<std::size_t>(spec.porters), 0.0);
@@ -131,7 +132,7 @@ void World::build(const std::vector<RobotPlacement>& placements) {
     b2BodyDef bd;
     bd.type = b2_staticBody;
     bd.position = toB2(l.state.position_m);
-    bd.angle = static_cast<float>(spec.angle_rad);
+    bd.angle = static_cast<float>(startAngle(spec));
     bd.userData.pointer = k;
     l.body = world_->CreateBody(&bd);
     for (const std::vector<bt::Vec2>& part : l.state.geometry.parts) {

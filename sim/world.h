@@ -205,6 +205,8 @@ class World {
   // Model settings (world_model.cpp, sim/model_settings.h).
   int directGroup(int current, int l, int count, int m) const;  // the group id under the direct rule
   void countPlatformHolds();
+  void setUpPlatformCamera();
+  double startAngle(const LoadSpec& spec) const;  // the load's start angle, with the model's turn
   bool platformReady(const Robot& r) const;         // loadGrid_ from the loads' current poses
   // Free flight (`<Physics free="direct"/>`, world_free_flight.cpp): physics() for it.
   void physicsWithFreeFlight();
@@ -217,6 +219,8 @@ class World {
   Scenario scenario_;
   ModelSettings model_;  // the scenario's model settings for this run
   int waitSteps_ = 0;    // model_.platformWaitSteps()
+  double cameraHalfX_ = 0, cameraHalfY_ = 0;  // the platform camera's half extents, body frame
+  double cameraReach_ = 0;                    // its half diagonal
   std::unique_ptr<b2World> world_;
   b2Body* walls_ = nullptr;
   std::array<b2Fixture*, 4> wallFixtures_{};  // west, east, south, north

@@ -1,7 +1,11 @@
 // The optional model settings of World (sim/model_settings.h, docs/simulator.md "Model
-// settings"): the platform wait, the exact group rule. With a setting off each function gives
-// exactly SPEC's rule, so a scenario without `<Model>` runs as before, bit for bit.
+// settings"): the platform wait, the exact group rule, the platform camera's size, the loads'
+// turn. With a setting off each gives exactly SPEC's rule, so a scenario without `<Model>`
+// runs as before, bit for bit.
 #include "sim/world.h"
+
+#include <cmath>
+#include <numbers>
 
 namespace swarmbt::sim {
 
@@ -20,6 +24,17 @@ void World::countPlatformHolds() {
     else if (r.state.group != 0)
       ++r.platformHold;
   }
+}
+
+void World::setUpPlatformCamera() {
+  const bool spec = model_.camera_length_m == 0 && model_.camera_width_m == 0;
+  cameraHalfX_ = model_.camera_length_m > 0 ? model_.camera_length_m / 2 : kPlatformCameraHalf_m;
+  cameraHalfY_ = model_.camera_width_m > 0 ? model_.camera_width_m / 2 : kPlatformCameraHalf_m;
+  cameraReach_ = spec ? kPlatformCameraHalf_m * std::numbers::sqrt2 : std::hypot(cameraHalfX_, cameraHalfY_);
+}
+
+double World::startAngle(const LoadSpec& spec) const {
+  return model_.load_turn_rad != 0 ? spec.angle_rad + model_.load_turn_rad : spec.angle_rad;
 }
 
 bool World::platformReady(const Robot& r) const { return r.platformHold >= waitSteps_; }

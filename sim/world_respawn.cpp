@@ -31,12 +31,12 @@ void World::respawn(std::size_t k) {
   Load& l = loads_[k];
   const LoadSpec& spec = scenario_.loads[k];
   l.state.position_m = {spec.x_m, spec.y_m};
-  l.state.angle_rad = spec.angle_rad;
+  l.state.angle_rad = startAngle(spec);
   l.state.status = LoadStatus::Resting;
   l.state.porters.clear();
   l.body->SetType(b2_staticBody);  // also zeroes its velocity
   l.body->SetTransform(b2Vec2(static_cast<float>(spec.x_m), static_cast<float>(spec.y_m)),
-                       static_cast<float>(spec.angle_rad));
+                       static_cast<float>(startAngle(spec)));
   updateLoadShape(l);
 }
 

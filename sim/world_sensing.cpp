@@ -17,10 +17,11 @@
 namespace swarmbt::sim {
 namespace {
 
-// Whether a circle (centre in the camera's frame) touches the camera square.
-bool touchesCamera(bt::Vec2 local, double radius) {
-  const double cx = std::max(std::abs(local.x) - kPlatformCameraHalf_m, 0.0);
-  const double cy = std::max(std::abs(local.y) - kPlatformCameraHalf_m, 0.0);
+// Whether a circle (centre in the camera's frame) touches the camera rectangle of these half
+// extents (SPEC's square unless the model says otherwise).
+bool touchesCamera(bt::Vec2 local, double radius, double halfX, double halfY) {
+  const double cx = std::max(std::abs(local.x) - halfX, 0.0);
+  const double cy = std::max(std::abs(local.y) - halfY, 0.0);
   return cx * cx + cy * cy <= radius * radius;
 }
 
@@ -37,7 +38,8 @@ const std::array<bt::Vec2, kProxSensors>& sensorAngles() {
 }
 
 // Loads are filed in every cell within this reach of their centre beyond their circumradius:
-// the platform camera's and the distance sensors' pre-checks never look farther.
+// the platform camera's and the distance sensors' pre-checks never look farther (a <Model>
+// camera, at most 0.35 m x 0.35 m, reaches less than the sensors' 0.275 m).
 constexpr double kLoadReach_m = std::max(kCameraReach_m, kRobotRadius_m + kProxRange_m);
 
 }  // namespace
@@ -273,7 +275,7 @@ void World::senseCamera(std::size_t i) {
     const Load& l = loads_[k];
     if (l.state.status == LoadStatus::Delivered) continue;
     const bt::Vec2 toLoad = l.state.position_m - s.position_m;
-    const double reach = l.state.geometry.circumradius_m + kCameraReach_m;
+    const double reach = l.state.geometry.circumradius_m + cameraReach_;
     if (toLoad.x * toLoad.x + toLoad.y * toLoad.y > reach * reach) continue;
     int nearestPoint = -1;
     double nearestRange = std::numeric_limits<double>::infinity();
@@ -282,7 +284,7 @@ void World::senseCamera(std::size_t i) {
       const bt::Vec2 d = l.liftingPoints[q] - s.position_m;
       const double range = fastLength(d);
       // SPEC's square camera, or the model's lifting-point radius (sim/model_settings.h).
-      const bool touches = model_.lift_radius_m > 0 ? range < model_.lift_radius_m : touchesCamera(r.toBody(d), kLiftMarkerRadius_m);
+      const bool touches = model_.lift_radius_m > 0 ? range < model_.lift_radius_m : touchesCamera(r.toBody(d), kLiftMarkerRadius_m, cameraHalfX_, cameraHalfY_);
       if (touches && (!onMarker || range < nearestRange)) {
         onMarker = true;
         nearestPoint = static_cast<int>(q);

@@ -1,7 +1,7 @@
 #include "xml/groot_names.h"
 
 #include <cctype>
-#include <regex>
+#include <initializer_list>
 
 #include "nodes/arg_types.h"
 #include "xml/expand.h"
@@ -180,15 +180,32 @@ std::string grootHeaderText(const GrootHeader& header) {
 }
 
 std::optional<GrootHeader> parseGrootHeader(std::string_view comment) {
-  static const std::regex pattern(
-      R"(^\s*Written by swarmbt groot for Groot ([12]) \(behaviours: (leaf|subtree|inline); )"
-      R"(source BTCPP_format: (none|[34])\)\..*$)");
-  std::match_results<std::string_view::const_iterator> m;
-  if (!std::regex_match(comment.begin(), comment.end(), m, pattern)) return std::nullopt;
+  // Read by hand, not by std::regex, whose matcher recurses once per character (a long
+  // comment overflowed the stack, issue 29).
+  std::size_t at = 0;
+  while (at < comment.size() && std::string_view(" \t\n\v\f\r").find(comment[at]) != std::string_view::npos) ++at;
+  auto take = [&](std::string_view word) {
+    if (comment.substr(at, word.size()) != word) return false;
+    at += word.size();
+    return true;
+  };
+  auto takeOneOf = [&](std::initializer_list<std::string_view> words) -> std::optional<std::string> {
+    for (std::string_view w : words)
+      if (take(w)) return std::string(w);
+    return std::nullopt;
+  };
+  if (!take("Written by swarmbt groot for Groot ")) return std::nullopt;
+  const auto version = takeOneOf({"1", "2"});
+  if (!version || !take(" (behaviours: ")) return std::nullopt;
+  const auto behaviours = takeOneOf({"leaf", "subtree", "inline"});
+  if (!behaviours || !take("; source BTCPP_format: ")) return std::nullopt;
+  const auto format = takeOneOf({"none", "3", "4"});
+  if (!format || !take(").")) return std::nullopt;
+  if (comment.substr(at).find_first_of("\n\r") != std::string_view::npos) return std::nullopt;  // one line, as before
   GrootHeader header;
-  header.version = m[1].str() == "2" ? GrootVersion::Groot2 : GrootVersion::Groot1;
-  header.behaviours = *behaviourViewFromString(m[2].str());
-  if (m[3].str() != "none") header.source_format = m[3].str();
+  header.version = *version == "2" ? GrootVersion::Groot2 : GrootVersion::Groot1;
+  header.behaviours = *behaviourViewFromString(*behaviours);
+  if (*format != "none") header.source_format = *format;
   return header;
 }
 

@@ -202,6 +202,23 @@ TEST(GrootHeader, TextAndParse) {
   EXPECT_EQ(back->source_format, std::optional<std::string>("3"));
   EXPECT_FALSE(xml::parseGrootHeader(" a comment "));
   EXPECT_FALSE(xml::parseGrootHeader(" Written by swarmbt groot for Groot 3 (behaviours: leaf; source BTCPP_format: none). "));
+  EXPECT_FALSE(xml::parseGrootHeader(text + "\n second line"));  // the header is one line
+  const auto v1 = xml::parseGrootHeader("\t Written by swarmbt groot for Groot 1 (behaviours: inline; source BTCPP_format: none).");
+  ASSERT_TRUE(v1);
+  EXPECT_EQ(v1->version, GrootVersion::Groot1);
+  EXPECT_EQ(v1->behaviours, BehaviourView::Inline);
+  EXPECT_FALSE(v1->source_format);
+}
+
+// Issue 29, item 2: a comment of 50 KB or more overflowed the stack (std::regex recursed once
+// per character). Megabyte comments are read in one pass.
+TEST(GrootHeader, AMegabyteCommentIsReadWithoutRecursion) {
+  const std::string header = xml::grootHeaderText({GrootVersion::Groot1, BehaviourView::Leaf, std::nullopt});
+  const auto long_ = xml::parseGrootHeader(header + std::string(1 << 20, 'x'));
+  ASSERT_TRUE(long_);
+  EXPECT_EQ(long_->behaviours, BehaviourView::Leaf);
+  EXPECT_FALSE(xml::parseGrootHeader(std::string(1 << 20, ' ')));
+  EXPECT_FALSE(xml::parseGrootHeader(std::string(1 << 20, 'W')));
 }
 
 TEST(GrootComments, WhatXmlForbidsInCommentsIsEscapedAndComesBack) {

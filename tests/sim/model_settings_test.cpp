@@ -76,13 +76,14 @@ TEST(ModelSettings, BadValuesAreErrorsNamingTheLine) {
             "m.xml:2: /Scenario/Model: home_offset must be within 0..2, got \"3\"\n"
             "m.xml:2: /Scenario/Model: lift_radius's range must go from the smaller value to the larger, got "
             "\"0.05..0.01\"\n"
-            "m.xml:2: /Scenario/Model: draw must be a whole number of settings in 0..4, got \"1.5\"\n"
+            "m.xml:2: /Scenario/Model: draw must be a whole number of settings in 0..7, got \"1.5\"\n"
             "m.xml:2: /Scenario/Model: unknown attribute wheels (expected platform_wait, group, home_offset, "
-            "lift_radius, draw)\n");
+            "lift_radius, camera_length, camera_width, load_turn, draw)\n");
   d.clear();
   EXPECT_FALSE(read("<Model/>", d));
   EXPECT_EQ(bt::formatAll(d),
-            "m.xml:2: /Scenario/Model: <Model> sets nothing (expected platform_wait, group, home_offset or lift_radius)\n");
+            "m.xml:2: /Scenario/Model: <Model> sets nothing (expected platform_wait, group, home_offset, lift_radius, "
+            "camera_length, camera_width or load_turn)\n");
   d.clear();
   EXPECT_FALSE(read("<Model platform_wait=\"1..2..3\"/>", d));
   EXPECT_EQ(bt::formatAll(d),
@@ -207,12 +208,45 @@ TEST(ModelSettings, TheLiftRadiusDecidesWhoIsAtALiftingPoint) {
   EXPECT_NEAR(world.percept(0).lift_range_m, 0.035, 1e-6);  // Box2D keeps positions in floats
 }
 
+TEST(ModelSettings, ALargerPlatformCameraSeesTheLoadSooner) {
+  // The 2-porter load's body is 0.370 m x 0.9 m (x from −0.185 to 0.185); a robot 0.06 m east
+  // of its edge, heading east (θ = 0, the body's x axis east).
+  const std::vector<RobotPlacement> beside = {{0.185 + 0.06, 0.0, 0.0}};
+  auto seen = [&](const Scenario& s) {
+    World world(s, beside);
+    world.sense();
+    return world.percept(0).load_seen;
+  };
+  EXPECT_FALSE(seen(twoPorterLoad()));                                           // SPEC: 0.08 m square
+  EXPECT_TRUE(seen(withModel(twoPorterLoad(), "camera_length=\"0.14\"")));      // 0.14 m along x
+  EXPECT_FALSE(seen(withModel(twoPorterLoad(), "camera_width=\"0.2425\"")));    // wider along y only
+  World world(withModel(twoPorterLoad(), "camera_length=\"0.14\" camera_width=\"0.2425\""), beside);
+  world.sense();
+  EXPECT_TRUE(world.percept(0).load_seen);
+  EXPECT_EQ(world.robot(0).load_seen, 0);  // no marker in view: guided to the nearest point
+  EXPECT_NEAR(world.percept(0).lift_range_m, std::hypot(0.245, 0.325), 1e-6);
+}
+
+TEST(ModelSettings, TheLoadTurnTurnsEveryLoadAtTheStart) {
+  const Scenario turned = withModel(twoPorterLoad(), "load_turn=\"1.5707963267948966\"");
+  World world(turned, {{0.325, 0.0, 0.0}});  // where a lifting point is once the load is turned
+  world.sense();
+  EXPECT_EQ(world.load(0).angle_rad, 1.5707963267948966);
+  EXPECT_EQ(world.robot(0).load_seen, 1);
+  World plain(twoPorterLoad(), {{0.325, 0.0, 0.0}});
+  plain.sense();
+  EXPECT_EQ(plain.load(0).angle_rad, 0.0);
+  EXPECT_FALSE(plain.percept(0).load_seen);  // 0.14 m beyond the body's edge
+}
+
 TEST(ModelSettings, SpecValuesGivenExplicitlyRunExactlyAsWithoutTheElement) {
   const auto explore = testing::TreeFactory::fromText(testing::kExplorationXml);
   const auto transport = testing::TreeFactory::fromFile("examples/controllers/transport.xml");
   ASSERT_TRUE(transport.ok()) << transport.problems();
   const Scenario plain = thesisScenario();
-  const Scenario spec = withModel(plain, "platform_wait=\"0\" group=\"atleast\" home_offset=\"0\" lift_radius=\"0\"");
+  const Scenario spec = withModel(plain,
+                                  "platform_wait=\"0\" group=\"atleast\" home_offset=\"0\" lift_radius=\"0\" "
+                                  "camera_length=\"0\" camera_width=\"0\" load_turn=\"0\"");
   const Scenario waiting = withModel(plain, "platform_wait=\"1\"");
   JsonLinesTrace a, b, c;
   evaluate(plain, explore.factory(), transport.factory(), 3, &a);

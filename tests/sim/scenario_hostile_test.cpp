@@ -2,8 +2,10 @@
 // narrowed, and a bounded number of diagnostics however many loads overlap.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
+#include "sim/load_geometry.h"
 #include "sim/scenario.h"
 
 namespace swarmbt {
@@ -14,6 +16,28 @@ std::string problemsOf(const std::string& text) {
   const auto s = sim::readScenarioText(text, "s.xml", d);
   if (s && !d.empty()) return "(a scenario was returned despite the diagnostics)";
   return bt::formatAll(d);
+}
+
+// Issue 29, item 1: scattered loads of 5 to 8 porters read past a table of 2 to 4, and earlier
+// 5-8-porter loads counted as points. Every count places its whole frame apart from the others.
+TEST(ScenarioHostileTest, ScatteredLoadsOfEveryPorterCountArePlacedApart) {
+  for (int porters = sim::kMinPorters; porters <= sim::kMaxPorters; ++porters) {
+    bt::Diagnostics d;
+    const std::string text = "<Scenario><Arena width=\"20\" height=\"20\"/><Robots count=\"4\"/>"
+                             "<Load porters=\"8\" x=\"-6\" y=\"0\"/>"
+                             "<LoadScatter porters=\"" + std::to_string(porters) +
+                             "\" count=\"6\" xmin=\"-9\" xmax=\"-3\" ymin=\"-9\" ymax=\"9\" gap=\"0.2\"/></Scenario>";
+    const auto s = sim::readScenarioText(text, "s.xml", d);
+    ASSERT_TRUE(s) << porters << " porters: " << bt::formatAll(d);
+    ASSERT_EQ(s->loads.size(), 7u);
+    for (std::size_t i = 0; i < s->loads.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j) {
+        const double apart = sim::loadGeometry(s->loads[i].porters).circumradius_m +
+                             sim::loadGeometry(s->loads[j].porters).circumradius_m + 0.2;
+        EXPECT_GE(std::hypot(s->loads[i].x_m - s->loads[j].x_m, s->loads[i].y_m - s->loads[j].y_m), apart)
+            << porters << " porters: loads " << j << " and " << i;
+      }
+  }
 }
 
 TEST(ScenarioHostileTest, ARobotCountPast32BitsIsAnErrorNotSixteen) {
