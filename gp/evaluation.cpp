@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "bt/parallel.h"
 #include "bt/random.h"
 #include "gp/frame.h"
 #include "gp/simulation_farm.h"
@@ -81,12 +82,8 @@ std::uint64_t evaluatePopulation(std::vector<Individual>& population, const Fitn
   count = static_cast<unsigned>(std::min<std::size_t>(count, std::max<std::size_t>(tasks, 1)));
   if (farm) {
     // Done above.
-  } else if (count <= 1) {
-    work();
   } else {
-    std::vector<std::thread> pool;
-    for (unsigned i = 0; i < count; ++i) pool.emplace_back(work);
-    for (auto& t : pool) t.join();
+    bt::runInParallel(count, work);  // fewer threads if the system has no more: the same results
   }
   if (failure) std::rethrow_exception(failure);
 

@@ -1,11 +1,14 @@
 #include "sim/evaluation.h"
 
+#include "bt/parallel.h"
+
 #include <algorithm>
 #include <atomic>
 #include <mutex>
 #include <thread>
 
 #include "bt/json.h"
+#include "bt/parallel.h"
 #include "bt/random.h"
 #include "sim/constants.h"
 #include "sim/task_objective.h"
@@ -113,13 +116,7 @@ std::vector<Evaluation> evaluateMany(const Scenario& scenario, const ControllerF
       }
     }
   };
-  if (threads <= 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t) pool.emplace_back(work);
-    for (std::thread& t : pool) t.join();
-  }
+  bt::runInParallel(threads, work);  // fewer threads if the system has no more: the same results
   return results;
 }
 
