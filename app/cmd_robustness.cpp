@@ -202,7 +202,7 @@ int runRobustness(const RobustnessOptions& o, MpiSession* mpi) {
       return fail("cannot write " + o.svg + ": " + why);
   }
   std::cout << (o.json ? bt::jsonText(robustnessJson(table)) + "\n" : robustnessText(table));
-  return std::cout.flush() ? 0 : 1;
+  return flushStandardOutput() ? 0 : 1;
 }
 
 // A worker rank: the runs rank 0 hands out.

@@ -244,7 +244,7 @@ int runSimulate(const SimulateOptions& o, MpiSession* mpi) {
     printJson(scenario, runs);
   else
     printText(scenario, runs);
-  return std::cout.flush() ? 0 : 1;
+  return flushStandardOutput() ? 0 : 1;
 }
 
 const bool kRegistered = registerCommand(

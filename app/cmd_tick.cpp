@@ -98,7 +98,7 @@ int runTick(const TickOptions& o) {
     line["vscr"] = polar(bb.vector(nodes::kVscr));
     std::cout << bt::jsonText(line) << "\n";
   }
-  return std::cout.flush() ? 0 : 1;
+  return flushStandardOutput() ? 0 : 1;
 }
 
 const bool kRegistered = registerCommand(

@@ -1,5 +1,7 @@
 #include "app/common.h"
 
+#include <cerrno>
+#include <cstdio>
 #include <iostream>
 
 #include "bt/file_io.h"
@@ -29,10 +31,23 @@ std::optional<xml::TreeDocument> loadTree(const std::string& path, const xml::Be
   return doc;
 }
 
+namespace {
+int outputErrno = 0;  // the first failure's reason (written by the main thread only)
+}  // namespace
+
+bool flushStandardOutput() {
+  errno = 0;
+  if (std::cout.flush() && !std::ferror(stdout)) return true;
+  if (outputErrno == 0) outputErrno = errno;
+  return false;
+}
+
+int standardOutputError() { return outputErrno; }
+
 bool writeOutput(const std::string& path, const std::string& text, const std::string& command) {
   if (path == "-" || path.empty()) {
     std::cout << text;
-    return static_cast<bool>(std::cout.flush());
+    return flushStandardOutput();
   }
   std::string why;
   if (!bt::writeFileAtomic(path, text, &why)) {

@@ -23,6 +23,11 @@ std::optional<xml::TreeDocument> loadTree(const std::string& path, const xml::Be
 
 /// Writes text to a file atomically, or to stdout when path is "-"; false after printing why.
 bool writeOutput(const std::string& path, const std::string& text, const std::string& command);
+/// Flushes standard output; false when a write to it failed, now or before (main.cpp then says
+/// so with standardOutputError's reason).
+bool flushStandardOutput();
+/// The errno of the first failed write to standard output, or 0.
+int standardOutputError();
 
 /// With --png: converts the written SVG to a PNG beside it (FILE.svg -> FILE.png); false after
 /// printing why it could not.

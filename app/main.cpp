@@ -7,10 +7,13 @@
 // bad command-line options or values (CLI11's own codes, 105, 106, ..., become 1), files that
 // cannot be written.
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <map>
 
 #include "app/command.h"
+#include "app/common.h"
 #include "app/limit_options.h"
 #include "app/mpi_farm.h"
 
@@ -55,12 +58,22 @@ int main(int argc, char** argv) {
   swarmbt::bt::setLimits(limits);
   for (auto& [sub, run] : runners)
     if (sub->parsed()) {
+      int status = 1;
       try {
-        return run();
+        status = run();
       } catch (const std::exception& e) {
         std::cerr << "swarmbt " << sub->get_name() << ": error: " << e.what() << "\n";
         return 1;
       }
+      // Every command's standard output ends here: a write that failed (a full disk, a closed
+      // pipe, /dev/full) is one line and status 1, whichever command wrote it.
+      if (!swarmbt::app::flushStandardOutput()) {
+        const int why = swarmbt::app::standardOutputError();
+        std::cerr << "swarmbt " << sub->get_name() << ": cannot write standard output"
+                  << (why != 0 ? std::string(": ") + std::strerror(why) : std::string()) << "\n";
+        return 1;
+      }
+      return status;
     }
   return 1;
 }

@@ -10,7 +10,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace swarmbt::bt {
 
@@ -26,13 +25,23 @@ std::optional<std::string> readTextFile(const std::string& path, std::string* er
     if (error) *error = std::strerror(errno);
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  // In chunks, so that an endless stream (/dev/zero) is refused before it exhausts memory.
+  std::string text;
+  std::string chunk(std::size_t{1} << 16, '\0');
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (text.size() + got > kMaxInputBytes) {
+      if (error) *error = "larger than the 512 MiB an input may have";
+      return std::nullopt;
+    }
+    text.append(chunk.data(), got);
+  }
   if (in.bad()) {
     if (error) *error = "read error";
     return std::nullopt;
   }
-  return text.str();
+  return text;
 }
 
 namespace {
@@ -55,8 +64,40 @@ std::string writeTarget(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// Writes into an existing file that is not a regular one (a device, a FIFO): it cannot be
+// replaced, and must not be (as root, a rename would put a regular file in place of /dev/null).
+bool writeInto(const std::string& path, std::string_view content, std::string* error) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) {
+    if (error) *error = std::strerror(errno);
+    return false;
+  }
+  std::size_t done = 0;
+  while (done < content.size()) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      if (error) *error = std::string("write: ") + std::strerror(errno);
+      ::close(fd);
+      return false;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) {
+    if (error) *error = std::string("close: ") + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool writeFileAtomic(const std::string& requested, std::string_view content, std::string* error) {
   const std::string path = writeTarget(requested);
+  if (struct stat st; ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
+    return writeInto(path, content, error);
   // Unique per process and call, so that threads writing the same path never share a temp file.
   static std::atomic<unsigned long> counter{0};
   const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);

@@ -2,6 +2,7 @@
 // runs the built program (SWARMBT_EXE) in a temporary directory of its own and compares its
 // stdout, stderr and exit status with what the issue and SPEC §3-§6 say.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -537,6 +538,42 @@ TEST_F(CliTest, FmtInPlaceThroughASymlinkFormatsTheTargetAndKeepsTheLinkAndMode)
   EXPECT_EQ(read("target.xml"), "<root main_tree_to_execute=\"MainTree\">\n  <BehaviorTree ID=\"MainTree\">\n"
                                 "    <Movcs arg0=\"{pvote}\" arg1=\"1\"/>\n  </BehaviorTree>\n</root>\n");
   EXPECT_EQ(fs::status(work() / "target.xml").permissions() & fs::perms::mask, fs::perms(0640));
+}
+
+// ---------------------------------------------------------------- outputs (issue 29)
+
+// Item 7: a failed write to standard output is one line naming the command and the reason.
+TEST_F(CliTest, AFailedWriteToStandardOutputIsOneLineAndStatus1) {
+  if (::access("/dev/full", W_OK) != 0) GTEST_SKIP() << "no /dev/full";
+  write("t.xml", kExploration);
+  const std::vector<std::vector<std::string>> commands = {
+      {"fmt", "t.xml"},        {"check", "t.xml"},  {"expand", "t.xml"},
+      {"compact", "t.xml"},    {"groot", "t.xml"},  {"tick", "t.xml"},
+      {"simulate", "t.xml", "--runs", "1", "--threads", "1"}};
+  for (const auto& args : commands) {
+    std::string command = "cd " + test_support::quote(work().string()) + " && " + test_support::quote(SWARMBT_EXE);
+    for (const auto& a : args) command += " " + test_support::quote(a);
+    command += " >/dev/full 2>err";
+    const int raw = std::system(command.c_str());
+    ASSERT_TRUE(raw != -1 && WIFEXITED(raw)) << args[0];
+    EXPECT_EQ(WEXITSTATUS(raw), 1) << args[0];
+    EXPECT_EQ(read("err"), "swarmbt " + args[0] + ": cannot write standard output: No space left on device\n") << args[0];
+  }
+}
+
+// Item 3: an output that is a device is written into, never replaced by a regular file.
+TEST_F(CliTest, AnOutputDeviceStaysADevice) {
+  write("t.xml", kExploration);
+  const Result r = run({"expand", "t.xml", "-o", "/dev/null"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  struct stat st {};
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+  if (::access("/dev/full", W_OK) == 0) {
+    const Result full = run({"expand", "t.xml", "-o", "/dev/full"});
+    EXPECT_EQ(full.status, 1);
+    EXPECT_EQ(full.err, "swarmbt expand: cannot write /dev/full: write: No space left on device\n");
+  }
 }
 
 }  // namespace

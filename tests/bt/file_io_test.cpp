@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <string>
 
@@ -154,6 +155,52 @@ TEST_F(FileIoTest, ReadingADirectoryIsAnError) {
   std::string error;
   EXPECT_EQ(bt::readTextFile(dir_.string(), &error), std::nullopt);
   EXPECT_EQ(error, "Is a directory");
+}
+
+// Issue 29, item 3: an output path that is a device or a FIFO is written into, never replaced
+// by a regular file (as root a rename would have replaced the system's /dev/null).
+TEST_F(FileIoTest, ADeviceIsWrittenIntoNotReplaced) {
+  struct stat before {};
+  ASSERT_EQ(::stat("/dev/null", &before), 0);
+  ASSERT_TRUE(S_ISCHR(before.st_mode));
+  std::string error;
+  EXPECT_TRUE(bt::writeFileAtomic("/dev/null", "text", &error)) << error;
+  struct stat after {};
+  ASSERT_EQ(::stat("/dev/null", &after), 0);
+  EXPECT_TRUE(S_ISCHR(after.st_mode));
+  EXPECT_EQ(after.st_rdev, before.st_rdev);
+  if (::access("/dev/full", W_OK) == 0) {
+    EXPECT_FALSE(bt::writeFileAtomic("/dev/full", "text", &error));
+    EXPECT_EQ(error, "write: No space left on device");
+    struct stat full {};
+    ASSERT_EQ(::stat("/dev/full", &full), 0);
+    EXPECT_TRUE(S_ISCHR(full.st_mode));
+  }
+}
+
+TEST_F(FileIoTest, AFifoIsWrittenIntoNotReplaced) {
+  const std::string fifo = path("pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] {
+    std::ifstream in(fifo, std::ios::binary);
+    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  });
+  std::string error;
+  EXPECT_TRUE(bt::writeFileAtomic(fifo, "through the pipe", &error)) << error;
+  reader.join();
+  EXPECT_EQ(received, "through the pipe");
+  struct stat st {};
+  ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  EXPECT_EQ(entries(), std::set<std::string>{"pipe"});
+}
+
+// Issue 29, item 11: an endless stream is refused at the input limit, not read until memory runs out.
+TEST_F(FileIoTest, AnEndlessStreamIsRefusedAtTheInputLimit) {
+  std::string error;
+  EXPECT_FALSE(bt::readTextFile("/dev/zero", &error));
+  EXPECT_EQ(error, "larger than the 512 MiB an input may have");
 }
 
 }  // namespace
