@@ -32,9 +32,9 @@ std::optional<double> parseValue(const std::string& name, const std::string& tex
 double maximumOf(const std::string& name) {
   if (name == "platform_wait") return 5.0;
   if (name == "home_offset") return 2.0;
-  if (name == "camera_length" || name == "camera_width") return 0.35;  // the load index's reach (world_sensing.cpp)
-  if (name == "lift_radius") return 0.05;
-  if (name == "load_turn") return 3.2;  // a little more than π  // within the camera square's reach: the load index needs no wider search
+  if (name == "lift_radius") return 0.05;  // within SPEC's camera: the load index needs no wider search
+  if (name == "camera_length" || name == "camera_width") return 0.35;  // within the load index's reach (world_sensing.cpp)
+  if (name == "load_turn") return 3.2;  // a little more than π
   return 1.0;
 }
 
@@ -73,7 +73,6 @@ void apply(ModelSettings& s, const char* name, double v) {
   else if (n == "group") s.exact_group = v != 0;
   else if (n == "home_offset") s.home_offset_m = v;
   else if (n == "lift_radius") s.lift_radius_m = v;
-
   else if (n == "camera_length") s.camera_length_m = v;
   else if (n == "camera_width") s.camera_width_m = v;
   else if (n == "load_turn") s.load_turn_rad = v;
@@ -94,9 +93,10 @@ std::optional<SettingChoice> parseSettingChoice(const std::string& name, const s
   for (const std::string& p : parts) {
     const std::optional<double> v = parseValue(name, p);
     if (!v) {
-      problem = name == "group" ? "group must be \"atleast\" or \"exact\" (or a list of them like \"atleast|exact\"), got \"" + bt::quoted(text) + "\""
+      const std::string got = ", got \"" + bt::quoted(text) + "\"";
+      problem = name == "group" ? "group must be \"atleast\" or \"exact\" (or a list of them like \"atleast|exact\")" + got
                                 : name + " must be a number of 0.." + formatShortest(maximumOf(name)) +
-                                      ", a range a..b or a list a|b, got \"" + bt::quoted(text) + "\"";
+                                      ", a range a..b or a list a|b" + got;
       return std::nullopt;
     }
     if (*v < 0 || *v > maximumOf(name)) {

@@ -23,8 +23,9 @@ struct ModelSettings {
   /// group before its platform moves (the thesis simulator waits 1 s "for the wheels to
   /// stop"); a zero p_goal restarts the count. 0: SPEC §8, the platform moves at once.
   double platform_wait_s = 0;
-  /// The group rule: false: SPEC §8, at least m robots report l; true: exactly m (the thesis
-  /// simulator's processComms: a surplus robot at a lifting point breaks the group).
+  /// The group rule: false: SPEC §8, at least m robots report l; true: a group forms when
+  /// exactly m do and lasts while at least m do (the thesis simulator's processComms: a
+  /// surplus robot at a lifting point keeps a group from forming).
   bool exact_group = false;
   /// Subtracted from the distance to the nest marker in vhome (never below 0). 0: SPEC's
   /// d_nest. The thesis simulator subtracts 0.95 m from the centre distance.
@@ -34,12 +35,12 @@ struct ModelSettings {
   /// uses 0.05 m.
   double lift_radius_m = 0;
   /// The platform camera's rectangle, metres along the body's x and y axes. 0: SPEC §7's
-  /// 0.08 m square. The thesis simulator's camera sees 0.14 m x 0.2425 m of the load's bottom.
+  /// 0.08 m. The thesis simulator's camera sees 0.14 m x 0.2425 m of the load's bottom.
   double camera_length_m = 0;
+  double camera_width_m = 0;
   /// Radians added to every load's start angle (the loads are not checked again for overlap).
   /// The thesis simulator's loads point at the nest: SPEC's turned by π/2.
   double load_turn_rad = 0;
-  double camera_width_m = 0;
 
   bool operator==(const ModelSettings&) const = default;
   /// Control steps of the platform wait (the time rounded to whole 0.1 s steps).
@@ -57,12 +58,15 @@ struct SettingChoice {
 /// The `<Model>` element: the choices of every setting given, and how many of the varying
 /// settings a run draws (the others keep SPEC's value in that run).
 struct ModelChoices {
-  std::optional<SettingChoice> platform_wait, exact_group, home_offset, lift_radius, camera_length, camera_width, load_turn;
+  std::optional<SettingChoice> platform_wait, exact_group, home_offset, lift_radius;
+  std::optional<SettingChoice> camera_length, camera_width, load_turn;
   int draw = 0;  ///< 0: every varying setting is drawn in every run; k: k of them, chosen per run
 
-  bool any() const { return platform_wait || exact_group || home_offset || lift_radius || camera_length || camera_width || load_turn; }
+  bool any() const {
+    return platform_wait || exact_group || home_offset || lift_radius || camera_length || camera_width || load_turn;
+  }
   bool varies() const;
-  /// The settings of the run with this seed (stream derive(seed, "MODEL")); without any
+  /// The settings of the run with this seed (stream derive(seed, "MODEL001")); without any
   /// varying setting, the fixed values, drawing nothing.
   ModelSettings settingsOfRun(std::uint64_t run_seed) const;
   /// The element's text (one line), or "" when there is no setting.

@@ -80,7 +80,8 @@ class World {
   /// Robots at random non-overlapping places of the scenario's start region, with random θ
   /// (docs/simulator.md: placement), drawn from `seed`.
   World(const Scenario& scenario, std::uint64_t seed);
-  /// Robots at the given places (the scenario's robot count is ignored).
+  /// Robots at the given places (the scenario's robot count is ignored; model settings that
+  /// vary are drawn for the scenario's seed).
   World(const Scenario& scenario, const std::vector<RobotPlacement>& robots);
   ~World();
   World(const World&) = delete;

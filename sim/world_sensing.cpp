@@ -284,7 +284,9 @@ void World::senseCamera(std::size_t i) {
       const bt::Vec2 d = l.liftingPoints[q] - s.position_m;
       const double range = fastLength(d);
       // SPEC's square camera, or the model's lifting-point radius (sim/model_settings.h).
-      const bool touches = model_.lift_radius_m > 0 ? range < model_.lift_radius_m : touchesCamera(r.toBody(d), kLiftMarkerRadius_m, cameraHalfX_, cameraHalfY_);
+      const bool touches = model_.lift_radius_m > 0
+                               ? range < model_.lift_radius_m
+                               : touchesCamera(r.toBody(d), kLiftMarkerRadius_m, cameraHalfX_, cameraHalfY_);
       if (touches && (!onMarker || range < nearestRange)) {
         onMarker = true;
         nearestPoint = static_cast<int>(q);
