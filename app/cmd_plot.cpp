@@ -26,9 +26,9 @@ std::function<int()> setupPlot(CLI::App& app) {
       ->required();
   app.add_option("-o,--output", opt->output, "the SVG file to write")->required();
   app.add_option("--ymin", opt->y_min, "lower end of the fitness axis (default: rounded below the data)")
-      ->check(realNumber());
+      ->check(realNumberIn(-viz::kPlotValueLimit, viz::kPlotValueLimit, "-1e9..1e9"));
   app.add_option("--ymax", opt->y_max, "upper end of the fitness axis (default: rounded above the data)")
-      ->check(realNumber());
+      ->check(realNumberIn(-viz::kPlotValueLimit, viz::kPlotValueLimit, "-1e9..1e9"));
   app.add_option("--title", opt->title, "title above the plot");
   app.add_flag("--png", opt->png, "also write a PNG beside it (needs rsvg-convert, package librsvg2-bin)");
   return [opt] {

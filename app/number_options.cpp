@@ -1,7 +1,9 @@
 #include "app/number_options.h"
 
 #include <charconv>
+#include <cmath>
 
+#include "bt/limits.h"
 #include "bt/number_reader.h"
 
 namespace swarmbt::app {
@@ -11,7 +13,7 @@ CLI::Validator integerIn(std::int64_t min, std::int64_t max) {
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         const auto v = bt::readInteger(text, min, max);
-        if (!v) return "must be an integer in " + range + ", got \"" + text + "\"";
+        if (!v) return "must be an integer in " + range + ", got \"" + bt::quoted(text) + "\"";
         text = std::to_string(*v);
         return {};
       },
@@ -22,18 +24,21 @@ CLI::Validator unsignedInteger() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
         const auto v = bt::readUnsigned(text);
-        if (!v) return "must be an integer in 0..18446744073709551615, got \"" + text + "\"";
+        if (!v) return "must be an integer in 0..18446744073709551615, got \"" + bt::quoted(text) + "\"";
         text = std::to_string(*v);
         return {};
       },
       "UINT64");
 }
 
-CLI::Validator realNumber() {
+CLI::Validator realNumber() { return realNumberIn(-HUGE_VAL, HUGE_VAL, ""); }
+
+CLI::Validator realNumberIn(double min, double max, const std::string& range) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [=](std::string& text) -> std::string {
         const auto v = bt::readReal(text);
-        if (!v) return "must be a finite number, got \"" + text + "\"";
+        if (!v) return "must be a finite number" + (range.empty() ? "" : " within " + range) + ", got \"" + bt::quoted(text) + "\"";
+        if (*v < min || *v > max) return "must be within " + range + ", got \"" + bt::quoted(text) + "\"";
         char buf[64];
         const auto res = std::to_chars(buf, buf + sizeof buf, *v);  // shortest exact form: the same double
         text.assign(buf, res.ptr);

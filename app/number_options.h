@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <string>
 
 namespace swarmbt::app {
 
@@ -16,5 +17,7 @@ CLI::Validator integerIn(std::int64_t min, std::int64_t max);
 CLI::Validator unsignedInteger();
 /// A finite real number.
 CLI::Validator realNumber();
+/// A finite real number in [min, max]; `range` names the interval in messages ("-1e9..1e9").
+CLI::Validator realNumberIn(double min, double max, const std::string& range);
 
 }  // namespace swarmbt::app

@@ -25,6 +25,7 @@ with_model group 'group="exact"'
 with_model home_offset 'home_offset="0.95"'
 with_model lift_radius 'lift_radius="0.05"'
 with_model camera 'camera_length="0.14" camera_width="0.2425"'
+with_model heading 'heading="command"'
 sed -e 's/angle="0"/angle="1.5707963267948966"/g' -e 's/explore="10"/explore="0"/' -e 's/xmin="0.5"/xmin="0.125"/' \
   "$base" > "$work/layout.xml"
 with_model all_four 'platform_wait="1" group="exact" home_offset="0.95" lift_radius="0.05"'
@@ -32,7 +33,7 @@ with_model all_four 'platform_wait="1" group="exact" home_offset="0.95" lift_rad
 printf "%-14s" world
 for t in "$@"; do printf " %8s" "$(basename "$(dirname "$t")")"; done
 echo
-for world in spec platform_wait group home_offset lift_radius camera layout all_four; do
+for world in spec platform_wait group home_offset lift_radius camera heading layout all_four; do
   printf "%-14s" "$world"
   for t in "$@"; do
     d=$("$swarmbt" simulate "$t" --scenario "$work/$world.xml" --seed 1000 --runs 20 --json 2>/dev/null |

@@ -3,6 +3,7 @@
 #include "bt/limits.h"
 #include "gp/config.h"
 #include "sim/scenario.h"
+#include "viz/scene_svg.h"
 #include "viz/trace.h"
 #include "xml/behaviour_library.h"
 #include "xml/builder.h"
@@ -109,6 +110,13 @@ Failure checkTraceInput(std::string_view text) {
   const auto t = viz::parseTrace(text, "fuzz.jsonl", out);
   if (t.has_value() != out.empty()) return "a trace and diagnostics disagree: " + firstProblem(out);
   if (t && t->steps.empty()) return "a trace without steps was accepted";
+  // Every accepted trace can be drawn: its first and last step (a hang or a crash here is
+  // what `snapshot` and `replay` would do).
+  if (t) {
+    const std::string first = viz::sceneSvg(*t, 0, true);
+    const std::string last = viz::sceneSvg(*t, t->steps.size() - 1, true);
+    if (first.empty() || last.empty()) return "an accepted trace draws an empty scene";
+  }
   return std::nullopt;
 }
 

@@ -18,11 +18,25 @@ namespace {
 
 constexpr std::uint64_t kModelStream = 0x4d4f44454c303031ULL;  // "MODEL001"
 
-// The group rule's words stand for 0 (at least m) and 1 (exactly m).
+// The settings given by words: the group rule (at least m, exactly m) and the heading frame
+// (the velocity, the last command); the words stand for 0 and 1.
+struct Words {
+  const char* name;
+  const char* off;
+  const char* on;
+};
+constexpr Words kWordSettings[] = {{"group", "atleast", "exact"}, {"heading", "motion", "command"}};
+
+const Words* wordsOf(const std::string& name) {
+  for (const Words& w : kWordSettings)
+    if (name == w.name) return &w;
+  return nullptr;
+}
+
 std::optional<double> parseValue(const std::string& name, const std::string& text) {
-  if (name == "group") {
-    if (text == "atleast") return 0.0;
-    if (text == "exact") return 1.0;
+  if (const Words* w = wordsOf(name)) {
+    if (text == w->off) return 0.0;
+    if (text == w->on) return 1.0;
     return std::nullopt;
   }
   return bt::readReal(text);
@@ -39,7 +53,7 @@ double maximumOf(const std::string& name) {
 }
 
 std::string valueText(const std::string& name, double v) {
-  if (name == "group") return v != 0 ? "exact" : "atleast";
+  if (const Words* w = wordsOf(name)) return v != 0 ? w->on : w->off;
   return formatShortest(v);
 }
 
@@ -65,7 +79,8 @@ constexpr Field kFields[] = {{"platform_wait", &ModelChoices::platform_wait},
                              {"lift_radius", &ModelChoices::lift_radius},
                              {"camera_length", &ModelChoices::camera_length},
                              {"camera_width", &ModelChoices::camera_width},
-                             {"load_turn", &ModelChoices::load_turn}};
+                             {"load_turn", &ModelChoices::load_turn},
+                             {"heading", &ModelChoices::command_heading}};
 
 void apply(ModelSettings& s, const char* name, double v) {
   const std::string n = name;
@@ -76,6 +91,7 @@ void apply(ModelSettings& s, const char* name, double v) {
   else if (n == "camera_length") s.camera_length_m = v;
   else if (n == "camera_width") s.camera_width_m = v;
   else if (n == "load_turn") s.load_turn_rad = v;
+  else if (n == "heading") s.command_heading = v != 0;
 }
 
 }  // namespace
@@ -84,7 +100,8 @@ int ModelSettings::platformWaitSteps() const { return static_cast<int>(std::lrou
 
 std::optional<SettingChoice> parseSettingChoice(const std::string& name, const std::string& text, std::string& problem) {
   SettingChoice c;
-  const bool isRange = name != "group" && text.find("..") != std::string::npos;
+  const Words* words = wordsOf(name);
+  const bool isRange = words == nullptr && text.find("..") != std::string::npos;
   const std::vector<std::string> parts = isRange ? split(text, "..") : split(text, "|");
   if (isRange && parts.size() != 2) {
     problem = name + " must be a value, a range a..b or a list a|b, got \"" + bt::quoted(text) + "\"";
@@ -94,9 +111,9 @@ std::optional<SettingChoice> parseSettingChoice(const std::string& name, const s
     const std::optional<double> v = parseValue(name, p);
     if (!v) {
       const std::string got = ", got \"" + bt::quoted(text) + "\"";
-      problem = name == "group" ? "group must be \"atleast\" or \"exact\" (or a list of them like \"atleast|exact\")" + got
-                                : name + " must be a number of 0.." + formatShortest(maximumOf(name)) +
-                                      ", a range a..b or a list a|b" + got;
+      problem = words ? name + " must be \"" + words->off + "\" or \"" + words->on + "\" (or a list of them like \"" +
+                            words->off + "|" + words->on + "\")" + got
+                      : name + " must be a number of 0.." + formatShortest(maximumOf(name)) + ", a range a..b or a list a|b" + got;
       return std::nullopt;
     }
     if (*v < 0 || *v > maximumOf(name)) {
@@ -173,7 +190,7 @@ bool readModelElement(const tinyxml2::XMLElement& e, const std::string& file, co
     for (const Field& f : kFields)
       if (name == f.name) field = &f;
     if (field == nullptr) {
-      report("unknown attribute " + bt::quoted(name) + " (expected platform_wait, group, home_offset, lift_radius, camera_length, camera_width, load_turn, draw)");
+      report("unknown attribute " + bt::quoted(name) + " (expected platform_wait, group, home_offset, lift_radius, camera_length, camera_width, load_turn, heading, draw)");
       continue;
     }
     std::string problem;
@@ -183,7 +200,7 @@ bool readModelElement(const tinyxml2::XMLElement& e, const std::string& file, co
     else
       model.*(field->choice) = std::move(c);
   }
-  if (ok && !model.any()) report("<Model> sets nothing (expected platform_wait, group, home_offset, lift_radius, camera_length, camera_width or load_turn)");
+  if (ok && !model.any()) report("<Model> sets nothing (expected platform_wait, group, home_offset, lift_radius, camera_length, camera_width, load_turn or heading)");
   return ok;
 }
 

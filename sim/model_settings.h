@@ -41,6 +41,11 @@ struct ModelSettings {
   /// Radians added to every load's start angle (the loads are not checked again for overlap).
   /// The thesis simulator's loads point at the nest: SPEC's turned by π/2.
   double load_turn_rad = 0;
+  /// The heading frame: false: SPEC §1, the direction of the robot's velocity, kept while it is
+  /// (nearly) still; true: the direction of its last velocity command, and its body
+  /// orientation θ when that command was zero (the thesis simulator's Robot::getHeading, from
+  /// the wheel speeds it last set).
+  bool command_heading = false;
 
   bool operator==(const ModelSettings&) const = default;
   /// Control steps of the platform wait (the time rounded to whole 0.1 s steps).
@@ -59,11 +64,12 @@ struct SettingChoice {
 /// settings a run draws (the others keep SPEC's value in that run).
 struct ModelChoices {
   std::optional<SettingChoice> platform_wait, exact_group, home_offset, lift_radius;
-  std::optional<SettingChoice> camera_length, camera_width, load_turn;
+  std::optional<SettingChoice> camera_length, camera_width, load_turn, command_heading;
   int draw = 0;  ///< 0: every varying setting is drawn in every run; k: k of them, chosen per run
 
   bool any() const {
-    return platform_wait || exact_group || home_offset || lift_radius || camera_length || camera_width || load_turn;
+    return platform_wait || exact_group || home_offset || lift_radius || camera_length || camera_width || load_turn ||
+           command_heading;
   }
   bool varies() const;
   /// The settings of the run with this seed (stream derive(seed, "MODEL001")); without any
@@ -73,7 +79,8 @@ struct ModelChoices {
   std::string text() const;
 };
 
-/// Reads one attribute's text ("1", "0..1.5", "0|1"; "exact"/"atleast" for the group rule) into
+/// Reads one attribute's text ("1", "0..1.5", "0|1"; "atleast"/"exact" for the group rule, "motion"/"command" for the
+/// heading) into
 /// a choice; nullopt and a reason in `problem` when it is no good.
 std::optional<SettingChoice> parseSettingChoice(const std::string& name, const std::string& text, std::string& problem);
 

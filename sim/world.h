@@ -208,7 +208,8 @@ class World {
   void countPlatformHolds();
   void setUpPlatformCamera();
   double startAngle(const LoadSpec& spec) const;  // the load's start angle, with the model's turn
-  bool platformReady(const Robot& r) const;         // loadGrid_ from the loads' current poses
+  bool platformReady(const Robot& r) const;         // the robot's platform wait is over
+  void headFromCommand(Robot& r);                   // ϕ from the last velocity command (sense)
   // Free flight (`<Physics free="direct"/>`, world_free_flight.cpp): physics() for it.
   void physicsWithFreeFlight();
   void chooseFreeRobots();

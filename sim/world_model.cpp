@@ -1,6 +1,6 @@
 // The optional model settings of World (sim/model_settings.h, docs/simulator.md "Model
 // settings"): the platform wait, the exact group rule, the platform camera's size, the loads'
-// turn. With a setting off each gives exactly SPEC's rule, so a scenario without `<Model>`
+// turn, the heading from the command. With a setting off each gives exactly SPEC's rule, so a scenario without `<Model>`
 // runs as before, bit for bit.
 #include "sim/world.h"
 
@@ -35,6 +35,18 @@ void World::setUpPlatformCamera() {
 
 double World::startAngle(const LoadSpec& spec) const {
   return model_.load_turn_rad != 0 ? spec.angle_rad + model_.load_turn_rad : spec.angle_rad;
+}
+
+void World::headFromCommand(Robot& r) {
+  RobotState& s = r.state;
+  // vgoal is the command of the last act stage; none yet, or a zero one, leaves the wheels
+  // still, and the thesis simulator then takes the body's orientation for the heading.
+  const bt::Vec2 c = s.vgoal;
+  const double heading = (c.x != 0 || c.y != 0) ? c.angle() : bt::wrapAngle(s.theta_rad);
+  if (r.headingKnown && heading == s.heading_rad) return;
+  s.heading_rad = heading;
+  r.fromHeading = Rotation(heading);
+  r.headingKnown = true;
 }
 
 bool World::platformReady(const Robot& r) const { return r.platformHold >= waitSteps_; }

@@ -66,7 +66,7 @@ void World::indexLoads() {
 void World::sense() {
   const std::size_t n = robots_.size();
   if (!failAt_.empty()) updateFailures();
-  // Pose and heading ϕ: the direction of the velocity, kept while (nearly) still.
+  // Pose and heading ϕ: the direction of the velocity, kept while (nearly) still (SPEC §1).
   for (Robot& r : robots_) {
     RobotState& s = r.state;
     s.position_m = fromB2(r.body->GetPosition());
@@ -76,7 +76,9 @@ void World::sense() {
     // A robot cruising at its target keeps the very same velocity bits for many steps (about
     // two steps in three at 1,024 robots): its heading is then the one already computed.
     const std::uint64_t bits = std::bit_cast<std::uint64_t>(velocity);
-    if (v.x * v.x + v.y * v.y >= kStillSpeed_mps * kStillSpeed_mps && !(r.headingKnown && r.headingVelocity == bits)) {
+    if (model_.command_heading)
+      headFromCommand(r);  // world_model.cpp
+    else if (v.x * v.x + v.y * v.y >= kStillSpeed_mps * kStillSpeed_mps && !(r.headingKnown && r.headingVelocity == bits)) {
       s.heading_rad = v.angle();
       r.fromHeading = Rotation(s.heading_rad);
       r.headingVelocity = bits;

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "bt/file_io.h"
+#include "bt/limits.h"
 #include "bt/number_reader.h"
 #include "bt/trim.h"
 #include "viz/plot_ticks.h"
@@ -39,6 +40,11 @@ bool parseDouble(std::string_view s, double& out) {
   const auto v = bt::readReal(s);
   if (v) out = *v;
   return v.has_value();
+}
+
+// A fitness value the plot can draw: finite and within ±kPlotValueLimit.
+bool parseFitness(std::string_view s, double& out) {
+  return parseDouble(s, out) && std::fabs(out) <= kPlotValueLimit;
 }
 
 std::string px(double v) { return formatNumber(v, 2); }
@@ -92,15 +98,15 @@ std::optional<FitnessRun> parseGenerationsCsv(std::string_view text, const std::
     double generation = 0, best = 0, mean = 0;
     if (!parseDouble(fields[column_generation], generation) || generation < 0 ||
         generation != std::floor(generation) || generation > 1e9) {
-      report(line_no, "generation must be a whole number >= 0, got \"" + std::string(fields[column_generation]) + "\"");
+      report(line_no, "generation must be a whole number >= 0, got \"" + bt::quoted(fields[column_generation]) + "\"");
       continue;
     }
-    if (!parseDouble(fields[column_best], best)) {
-      report(line_no, "best_normalised must be a number, got \"" + std::string(fields[column_best]) + "\"");
+    if (!parseFitness(fields[column_best], best)) {
+      report(line_no, "best_normalised must be a number within -1e9..1e9, got \"" + bt::quoted(fields[column_best]) + "\"");
       continue;
     }
-    if (!parseDouble(fields[column_mean], mean)) {
-      report(line_no, "mean_normalised must be a number, got \"" + std::string(fields[column_mean]) + "\"");
+    if (!parseFitness(fields[column_mean], mean)) {
+      report(line_no, "mean_normalised must be a number within -1e9..1e9, got \"" + bt::quoted(fields[column_mean]) + "\"");
       continue;
     }
     if (!run.generation.empty() && generation <= run.generation.back()) {

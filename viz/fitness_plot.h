@@ -31,6 +31,10 @@ std::optional<FitnessRun> readFitnessRun(const std::string& run, bt::Diagnostics
 /// "run1"; "." -> the current directory's name).
 std::string runName(const std::string& run_dir);
 
+/// Largest magnitude of a plotted fitness and of --ymin/--ymax: the axis arithmetic (spans,
+/// steps, pixel positions) stays finite for any values within it.
+inline constexpr double kPlotValueLimit = 1e9;
+
 struct PlotOptions {
   std::optional<double> y_min, y_max;  ///< fixed y range; by default a rounded range around the data
   std::string title = "Normalised fitness per generation";

@@ -118,6 +118,11 @@ TraceHeader readHeader(const Json& line) {
   h.ymax_m = number(member(arena, "ymax"), "arena.ymax");
   if (!(h.xmin_m < h.xmax_m) || !(h.ymin_m < h.ymax_m))
     throw LineError{"arena", "needs xmin < xmax and ymin < ymax"};
+  // As in scenarios (sim/scenario.cpp): at most 100 m a side, centred, so that no side is more
+  // than 50 m from the origin. The drawings' loops (a grid line per metre) stay short.
+  for (const double side : {h.xmin_m, h.xmax_m, h.ymin_m, h.ymax_m})
+    if (!(std::fabs(side) <= kTraceArenaReach_m))
+      throw LineError{"arena", "every side must lie within 50 m of the origin, as in a scenario, got " + show(side)};
   h.nest_markers = points(member(line, "nest_markers"), "nest_markers");
   h.r_nest_m = number(member(line, "r_nest"), "r_nest");
   h.robot_radius_m = number(member(line, "robot_radius"), "robot_radius");

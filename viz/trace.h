@@ -20,6 +20,10 @@ struct TraceLoad {
   std::vector<bt::Vec2> lifting_points;  ///< in the load's frame, metres
 };
 
+/// Largest distance of an arena side from the origin in a trace: a scenario's arena is
+/// centred and at most 100 m a side.
+inline constexpr double kTraceArenaReach_m = 50.0;
+
 /// The header line of a trace.
 struct TraceHeader {
   int version = 1;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include "sim/evaluation.h"
@@ -76,14 +77,14 @@ TEST(ModelSettings, BadValuesAreErrorsNamingTheLine) {
             "m.xml:2: /Scenario/Model: home_offset must be within 0..2, got \"3\"\n"
             "m.xml:2: /Scenario/Model: lift_radius's range must go from the smaller value to the larger, got "
             "\"0.05..0.01\"\n"
-            "m.xml:2: /Scenario/Model: draw must be a whole number of settings in 0..7, got \"1.5\"\n"
+            "m.xml:2: /Scenario/Model: draw must be a whole number of settings in 0..8, got \"1.5\"\n"
             "m.xml:2: /Scenario/Model: unknown attribute wheels (expected platform_wait, group, home_offset, "
-            "lift_radius, camera_length, camera_width, load_turn, draw)\n");
+            "lift_radius, camera_length, camera_width, load_turn, heading, draw)\n");
   d.clear();
   EXPECT_FALSE(read("<Model/>", d));
   EXPECT_EQ(bt::formatAll(d),
             "m.xml:2: /Scenario/Model: <Model> sets nothing (expected platform_wait, group, home_offset, lift_radius, "
-            "camera_length, camera_width or load_turn)\n");
+            "camera_length, camera_width, load_turn or heading)\n");
   d.clear();
   EXPECT_FALSE(read("<Model platform_wait=\"1..2..3\"/>", d));
   EXPECT_EQ(bt::formatAll(d),
@@ -239,6 +240,38 @@ TEST(ModelSettings, TheLoadTurnTurnsEveryLoadAtTheStart) {
   EXPECT_FALSE(plain.percept(0).load_seen);  // 0.14 m beyond the body's edge
 }
 
+TEST(ModelSettings, TheCommandHeadingFollowsTheLastCommandAndFallsBackToTheBody) {
+  // One robot far from the load, its body turned by 0.5 rad; it is commanded north for a step,
+  // then to stop, then north again while its platform vote stops it.
+  const std::vector<RobotPlacement> one = {{1.5, 1.0, 0.5}};
+  const double north = std::numbers::pi / 2;
+  auto headings = [&](const Scenario& s) {
+    World world(s, one);
+    std::vector<double> seen;
+    for (const Vote& v : {Vote{0.0, {0.0, 1.0}}, Vote{0.0, {}}, Vote{1.0, {0.0, 1.0}}}) {
+      scriptedStep(world, {v});
+      world.sense();
+      seen.push_back(world.robot(0).heading_rad);
+    }
+    return seen;
+  };
+  // SPEC: the direction of the velocity, kept while the robot slows down or stands.
+  const std::vector<double> spec = headings(twoPorterLoad());
+  EXPECT_NEAR(spec[0], north, 1e-6);
+  EXPECT_NEAR(spec[1], north, 1e-6);
+  EXPECT_NEAR(spec[2], north, 1e-6);
+  // The command: north, then the body's 0.5 rad for the zero command and for the platform
+  // vote (v_goal is zero while p_goal is not).
+  const std::vector<double> command = headings(withModel(twoPorterLoad(), "heading=\"command\""));
+  EXPECT_NEAR(command[0], north, 1e-12);
+  EXPECT_EQ(command[1], 0.5);
+  EXPECT_EQ(command[2], 0.5);
+  // Before any command the heading is the body's, as in SPEC.
+  World fresh(withModel(twoPorterLoad(), "heading=\"command\""), one);
+  fresh.sense();
+  EXPECT_EQ(fresh.robot(0).heading_rad, 0.5);
+}
+
 TEST(ModelSettings, SpecValuesGivenExplicitlyRunExactlyAsWithoutTheElement) {
   const auto explore = testing::TreeFactory::fromText(testing::kExplorationXml);
   const auto transport = testing::TreeFactory::fromFile("examples/controllers/transport.xml");
@@ -246,7 +279,7 @@ TEST(ModelSettings, SpecValuesGivenExplicitlyRunExactlyAsWithoutTheElement) {
   const Scenario plain = thesisScenario();
   const Scenario spec = withModel(plain,
                                   "platform_wait=\"0\" group=\"atleast\" home_offset=\"0\" lift_radius=\"0\" "
-                                  "camera_length=\"0\" camera_width=\"0\" load_turn=\"0\"");
+                                  "camera_length=\"0\" camera_width=\"0\" load_turn=\"0\" heading=\"motion\"");
   const Scenario waiting = withModel(plain, "platform_wait=\"1\"");
   JsonLinesTrace a, b, c;
   evaluate(plain, explore.factory(), transport.factory(), 3, &a);

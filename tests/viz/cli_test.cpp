@@ -109,6 +109,11 @@ TEST_F(VizCommands, PlotReportsMissingAndBadRuns) {
   const auto swapped = runCommand(kExe + " plot " + shellQuote(kData + "run_a") + " --ymin 1 --ymax 0 -o " + shellQuote(out));
   EXPECT_EQ(swapped.exit_code, 1);
   EXPECT_EQ(swapped.output, "--ymin must be below --ymax\n");
+  // A range past ±1e9 would make the axis arithmetic overflow (inf and NaN in the SVG).
+  const auto huge = runCommand(kExe + " plot " + shellQuote(kData + "run_a") + " --ymax 1e300 -o " + shellQuote(out));
+  EXPECT_EQ(huge.exit_code, 1);
+  EXPECT_EQ(huge.output.substr(0, huge.output.find('\n')), "--ymax: must be within -1e9..1e9, got \"1e300\"");
+  EXPECT_FALSE(std::filesystem::exists(out));
   EXPECT_NE(runCommand(kExe + " plot -o " + shellQuote(out)).exit_code, 0) << "a run directory is required";
 }
 

@@ -92,8 +92,14 @@ TEST(FitnessPlot, ReportsBadTablesWithFileAndLine) {
   EXPECT_EQ(error(header), "g.csv:1: no generations after the header");
   EXPECT_EQ(error("generation,best_fitness\n0,1\n"), "g.csv:1: the header lacks the column(s) best_normalised mean_normalised");
   EXPECT_EQ(error(header + "0,0.5\n"), "g.csv:2: expected 3 fields as in the header, got 2");
-  EXPECT_EQ(error(header + "0,0.5,x\n"), "g.csv:2: mean_normalised must be a number, got \"x\"");
-  EXPECT_EQ(error(header + "0,nan,0.3\n"), "g.csv:2: best_normalised must be a number, got \"nan\"");
+  EXPECT_EQ(error(header + "0,0.5,x\n"), "g.csv:2: mean_normalised must be a number within -1e9..1e9, got \"x\"");
+  EXPECT_EQ(error(header + "0,nan,0.3\n"), "g.csv:2: best_normalised must be a number within -1e9..1e9, got \"nan\"");
+  // Finite but past what the axis arithmetic can take (a span of 2e308 is inf).
+  EXPECT_EQ(error(header + "0,1e308,0.3\n1,-1e308,0.3\n"),
+            "g.csv:2: best_normalised must be a number within -1e9..1e9, got \"1e308\"");
+  EXPECT_EQ(error(header + "0,0.5," + std::string(1000, '7') + "\n"),
+            "g.csv:2: mean_normalised must be a number within -1e9..1e9, got \"" + std::string(80, '7') +
+                "... (1000 bytes)\"");
   EXPECT_EQ(error(header + "1.5,0.5,0.4\n"), "g.csv:2: generation must be a whole number >= 0, got \"1.5\"");
   EXPECT_EQ(error(header + "0,0.5,0.4\n1,0.5,0.4\n1,0.5,0.4\n"), "g.csv:4: generations must increase: 1 after 1");
   bt::Diagnostics diagnostics;

@@ -224,6 +224,11 @@ TEST(TraceReader, ExplainsWhatIsWrongInTheHeader) {
   EXPECT_EQ(firstError(replaced("\"robots\":4", "\"robots\":4.5")),
             "t.trace:1: robots: expected a whole number in [0, 100000], got 4.5");
   EXPECT_EQ(firstError(replaced("\"xmax\":2.5", "\"xmax\":-3")), "t.trace:1: arena: needs xmin < xmax and ymin < ymax");
+  // A huge or far-away arena (the snapshot's grid loop never ended past 2^53).
+  EXPECT_EQ(firstError(replaced("\"xmax\":2.5", "\"xmax\":1e300")),
+            "t.trace:1: arena: every side must lie within 50 m of the origin, as in a scenario, got 1e+300");
+  EXPECT_EQ(firstError(replaced("\"ymin\":-2.5", "\"ymin\":-50.5")),
+            "t.trace:1: arena: every side must lie within 50 m of the origin, as in a scenario, got -50.5");
   EXPECT_EQ(firstError(replaced("[2.5,-1]", "[2.5]")), "t.trace:1: nest_markers[1]: expected [x,y], got 1 entries");
   EXPECT_EQ(firstError(replaced("\"r_nest\":1.0,", "")), "t.trace:1: r_nest: missing");
   EXPECT_EQ(firstError(replaced("\"control_period\":0.1", "\"control_period\":0")),
