@@ -12,6 +12,7 @@
 #include "bt/file_io.h"
 #include "bt/limits.h"
 #include "bt/number_reader.h"
+#include "bt/trim.h"
 #include "bt/xml_prescan.h"
 #include "sim/constants.h"
 #include "sim/load_geometry.h"
@@ -164,7 +165,7 @@ class Reader {
   Reader(bt::Diagnostics& out, const std::string& file) : out_(out), file_(file) {}
   ~Reader() { out_.finish(file_); }
 
-  void error(const tinyxml2::XMLElement* e, const std::string& path, std::string message) {
+  void error(const tinyxml2::XMLNode* e, const std::string& path, std::string message) {
     out_.add({file_, e ? e->GetLineNum() : 0, path, std::move(message)});
     ok_ = false;
     ++errors_;
@@ -182,6 +183,19 @@ class Reader {
         list += list.empty() ? name : std::string(", ") + name;
       }
       if (!known) error(e, path, "unknown attribute " + bt::quoted(a->Name()) + " (expected " + list + ")");
+    }
+  }
+  // Text and, unless `children` allows them, child elements are errors: no scenario element
+  // but <Nest> holds anything, and nothing holds text (comments are fine).
+  void noContent(const tinyxml2::XMLElement* e, const std::string& path, bool children = false) {
+    for (const tinyxml2::XMLNode* n = e->FirstChild(); n; n = n->NextSibling()) {
+      if (const tinyxml2::XMLText* t = n->ToText()) {
+        const std::string_view text = bt::trim(t->Value() ? t->Value() : "");
+        if (!text.empty()) error(t, path, "<" + bt::quoted(e->Name()) + "> takes no text, got \"" + bt::quoted(text) + "\"");
+      } else if (const tinyxml2::XMLElement* c = n->ToElement(); c && !children) {
+        error(c, path + "/" + bt::quoted(c->Name()),
+              "<" + bt::quoted(e->Name()) + "> takes no child elements, got <" + bt::quoted(c->Name()) + ">");
+      }
     }
   }
   // A real number attribute; `target` unchanged when absent (or `required` reports it).
@@ -252,8 +266,8 @@ class Reader {
       ++c;
     }
     if (!good || list.empty()) {
-      error(e, path, std::string("porters must be a list of counts from 2 to 8 (e.g. \"2\" or \"2,3,4\"), got \"") + text +
-                         "\"");
+      error(e, path, std::string("porters must be a list of counts from 2 to 8 (e.g. \"2\" or \"2,3,4\"), got \"") +
+                         bt::quoted(text) + "\"");
       return;
     }
     target = std::move(list);
@@ -291,7 +305,7 @@ void readNestWall(Reader& rd, const tinyxml2::XMLElement* e, const std::string& 
   else if (sideText == "south") wall.side = WallSide::South;
   else if (sideText == "north") wall.side = WallSide::North;
   else {
-    rd.error(e, path, side ? "side must be west, east, south or north, got \"" + sideText + "\"" : "missing attribute side");
+    rd.error(e, path, side ? "side must be west, east, south or north, got \"" + bt::quoted(sideText) + "\"" : "missing attribute side");
     return;
   }
   const bool vertical = wall.side == WallSide::West || wall.side == WallSide::East;
@@ -451,12 +465,14 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
   }
   bool explicitMarkers = false;
   std::map<std::string, int> seen;
+  rd.noContent(root, "/Scenario", true);
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     const int count = ++seen[tag];
-    const std::string path = "/Scenario/" + tag + (tag == "Load" ? "[" + std::to_string(count) + "]" : "");
+    const std::string path = "/Scenario/" + bt::quoted(tag) + (tag == "Load" ? "[" + std::to_string(count) + "]" : "");
+    rd.noContent(e, path, tag == "Nest");
     if (tag != "Load" && tag != "LoadGrid" && tag != "LoadScatter" && count > 1) {
-      rd.error(e, path, "<" + tag + "> may appear only once");
+      rd.error(e, path, "<" + bt::quoted(tag) + "> may appear only once");
       continue;
     }
     if (tag == "Arena") {
@@ -470,7 +486,8 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
       rd.number(e, path, "radius", s.nest_radius_m);
       int k = 0;
       for (const tinyxml2::XMLElement* m = e->FirstChildElement(); m; m = m->NextSiblingElement()) {
-        const std::string mpath = path + "/" + m->Name() + "[" + std::to_string(++k) + "]";
+        const std::string mpath = path + "/" + bt::quoted(m->Name()) + "[" + std::to_string(++k) + "]";
+        rd.noContent(m, mpath);
         if (std::string(m->Name()) == "Wall") {
           if (!explicitMarkers) s.nest_markers.clear();
           explicitMarkers = true;
@@ -478,7 +495,7 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
           continue;
         }
         if (std::string(m->Name()) != "Marker") {
-          rd.error(m, mpath, "unknown element <" + std::string(m->Name()) + "> (expected <Marker> or <Wall>)");
+          rd.error(m, mpath, "unknown element <" + bt::quoted(m->Name()) + "> (expected <Marker> or <Wall>)");
           continue;
         }
         if (!explicitMarkers) s.nest_markers.clear();
@@ -540,7 +557,7 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
         readLoadScatter(rd, e, gpath, static_cast<std::uint64_t>(count - 1), s, at);
     } else {
       rd.error(e, path,
-               "unknown element <" + tag +
+               "unknown element <" + bt::quoted(tag) +
                    "> (expected <Arena>, <Nest>, <Robots>, <Times>, <Agreement>, <Physics>, <Model>, <Noise>, <Failures>, <Task>, "
                    "<Load>, "
                    "<LoadGrid> or <LoadScatter>)");

@@ -162,6 +162,30 @@ TEST(Scenario, ErrorsNameFileLineAndElement) {
             "<Times>, <Agreement>, <Physics>, <Model>, <Noise>, <Failures>, <Task>, <Load>, <LoadGrid> or <LoadScatter>)\n");
 }
 
+TEST(Scenario, TextAndChildrenWhereNoneAreDefinedAreErrors) {
+  bt::Diagnostics d;
+  EXPECT_FALSE(readScenarioText("<Scenario>\n"
+                                "<Noise loss=\"0.1\"><Failures robots=\"2\"/></Noise>\n"
+                                "<Times>explore=0</Times>\n"
+                                "<Load porters=\"2\" x=\"0\" y=\"0\">\n  <Load porters=\"2\" x=\"1\" y=\"0\"/>\n</Load>\n"
+                                "<Nest>east<Marker x=\"2.5\" y=\"0\"><!-- fine --><Marker x=\"2.5\" y=\"1\"/></Marker></Nest>\n"
+                                "stray\n"
+                                "</Scenario>",
+                                "c.xml", d));
+  EXPECT_EQ(bt::formatAll(d),
+            "c.xml:8: /Scenario: <Scenario> takes no text, got \"stray\"\n"
+            "c.xml:2: /Scenario/Noise/Failures: <Noise> takes no child elements, got <Failures>\n"
+            "c.xml:3: /Scenario/Times: <Times> takes no text, got \"explore=0\"\n"
+            "c.xml:5: /Scenario/Load[1]/Load: <Load> takes no child elements, got <Load>\n"
+            "c.xml:7: /Scenario/Nest: <Nest> takes no text, got \"east\"\n"
+            "c.xml:7: /Scenario/Nest/Marker[1]/Marker: <Marker> takes no child elements, got <Marker>\n");
+  // Comments and white space are fine anywhere.
+  d.clear();
+  EXPECT_TRUE(readScenarioText("<Scenario>\n  <!-- a load -->\n  <Load porters=\"2\" x=\"0\" y=\"0\"> <!-- here --> </Load>\n</Scenario>",
+                               "ok.xml", d))
+      << bt::formatAll(d);
+}
+
 TEST(Scenario, GeometryErrors) {
   bt::Diagnostics d;
   const auto s = readScenarioText(
