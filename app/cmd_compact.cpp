@@ -16,6 +16,7 @@ struct CompactOptions {
 };
 
 int runCompact(const CompactOptions& o) {
+  if (outputIsAnInput(o.output, withLibraries(o.file, o.libraries), "compact")) return 1;
   const auto library = loadLibrary(o.libraries);
   if (!library) return 1;
   bt::Diagnostics problems;

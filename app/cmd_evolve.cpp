@@ -204,6 +204,7 @@ int runEvolve(const EvolveOptions& o, [[maybe_unused]] MpiSession* mpi) {
   // The scenario goes into the run folder too, so the folder alone describes the run.
   std::error_code ec;
   fs::create_directories(dir, ec);
+  if (ec) return fail("cannot create the run folder " + dir.string() + ": " + ec.message());
   std::string why;
   if (!bt::writeFileAtomic((dir / "scenario.xml").string(), sim::writeScenarioText(scenario), &why))
     return fail("cannot write " + (dir / "scenario.xml").string() + ": " + why);

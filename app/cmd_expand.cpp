@@ -16,6 +16,7 @@ struct ExpandOptions {
 };
 
 int runExpand(const ExpandOptions& o) {
+  if (outputIsAnInput(o.output, withLibraries(o.file, o.libraries), "expand")) return 1;
   const auto library = loadLibrary(o.libraries);
   if (!library) return 1;
   const auto doc = loadTree(o.file, *library);

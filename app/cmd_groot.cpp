@@ -20,6 +20,7 @@ struct GrootCommandOptions {
 };
 
 int runGroot(const GrootCommandOptions& o) {
+  if (outputIsAnInput(o.output, withLibraries(o.file, o.libraries), "groot")) return 1;
   const auto library = loadLibrary(o.libraries);
   if (!library) return 1;
   const xml::GrootVersion version = o.groot == 2 ? xml::GrootVersion::Groot2 : xml::GrootVersion::Groot1;

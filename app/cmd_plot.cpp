@@ -1,5 +1,6 @@
 // `swarmbt plot RUNDIR... -o fitness.svg`: best and mean normalised fitness per generation of
 // one or more evolution runs (thesis Figure 10.1; viz/fitness_plot.h).
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -32,6 +33,10 @@ std::function<int()> setupPlot(CLI::App& app) {
   app.add_option("--title", opt->title, "title above the plot");
   app.add_flag("--png", opt->png, "also write a PNG beside it (needs rsvg-convert, package librsvg2-bin)");
   return [opt] {
+    std::vector<std::string> tables;  // the runs' generations.csv files
+    for (const std::string& run : opt->runs)
+      tables.push_back(run.ends_with(".csv") ? run : (std::filesystem::path(run) / "generations.csv").string());
+    if (outputIsAnInput(opt->output, tables, "plot")) return 1;
     if (opt->y_min && opt->y_max && !(*opt->y_min < *opt->y_max)) {
       std::cerr << "--ymin must be below --ymax\n";
       return 1;

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "app/command.h"
+#include "app/common.h"
 #include "viz/replay.h"
 #include "viz/scene_svg.h"
 
@@ -19,6 +20,7 @@ std::function<int()> setupReplay(CLI::App& app) {
   app.add_option("TRACE", opt->trace, "trace written by `swarmbt simulate --trace`")->required();
   app.add_option("-o,--output", opt->output, "the HTML file to write (self-contained, opens offline)")->required();
   return [opt] {
+    if (outputIsAnInput(opt->output, {opt->trace}, "replay")) return 1;
     bt::Diagnostics diagnostics;
     const std::optional<viz::Trace> trace = viz::readTrace(opt->trace, diagnostics);
     if (!trace) {

@@ -131,8 +131,9 @@ std::optional<Setup> prepare(const RobustnessOptions& o) {
     return std::nullopt;
   }
   setup.explore = exploration->factory();
-  const std::uint64_t first = o.seed.value_or(setup.scenario.seed);
-  for (int k = 0; k < o.runs; ++k) setup.seeds.push_back(first + static_cast<std::uint64_t>(k));
+  auto seeds = consecutiveSeeds(o.seed.value_or(setup.scenario.seed), o.runs, "robustness");
+  if (!seeds) return std::nullopt;
+  setup.seeds = std::move(*seeds);
   return setup;
 }
 
@@ -173,6 +174,11 @@ std::vector<sim::Evaluation> runAll(const Setup& s, unsigned threads, [[maybe_un
 }
 
 int runRobustness(const RobustnessOptions& o, MpiSession* mpi) {
+  std::vector<std::string> inputs = o.trees;
+  inputs.insert(inputs.end(), o.libraries.begin(), o.libraries.end());
+  inputs.push_back(o.scenario);
+  inputs.push_back(o.values_file.value_or(""));
+  if (outputIsAnInput(o.svg, inputs, "robustness")) return 1;
   const auto setup = prepare(o);
   if (!setup) return 1;
   RobustnessTable table;

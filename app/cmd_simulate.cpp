@@ -136,10 +136,9 @@ std::optional<Setup> prepare(const SimulateOptions& o) {
       factoryFor(std::make_shared<const xml::TreeDocument>(std::move(*exploreDoc)), library);
   const sim::ControllerFactory controller = factoryFor(doc, library);
 
-  const std::uint64_t first = o.seed.value_or(scenario.seed);
-  std::vector<std::uint64_t> seeds;
-  for (int k = 0; k < o.runs; ++k) seeds.push_back(first + static_cast<std::uint64_t>(k));
-  return Setup{library, std::move(scenario), explore, controller, std::move(seeds)};
+  auto seeds = consecutiveSeeds(o.seed.value_or(scenario.seed), o.runs, "simulate");
+  if (!seeds) return std::nullopt;
+  return Setup{library, std::move(scenario), explore, controller, std::move(*seeds)};
 }
 
 // The runs of `seeds`, on this process's threads or, under MPI, over the job's ranks.
@@ -183,6 +182,9 @@ int serveRuns(const SimulateOptions& o, [[maybe_unused]] MpiSession* mpi) {
 }
 
 int runSimulate(const SimulateOptions& o, MpiSession* mpi) {
+  std::vector<std::string> inputs = withLibraries(o.tree, o.libraries);
+  inputs.push_back(o.scenario);
+  if (outputIsAnInput(o.trace, inputs, "simulate") || outputIsAnInput(o.replay, inputs, "simulate")) return 1;
   const auto setup = prepare(o);
   if (!setup) return 1;
   const sim::Scenario& scenario = setup->scenario;

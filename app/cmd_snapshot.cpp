@@ -30,6 +30,7 @@ std::function<int()> setupSnapshot(CLI::App& app) {
   app.add_option("-o,--output", opt->output, "the SVG file to write")->required();
   app.add_flag("--png", opt->png, "also write a PNG beside it (needs rsvg-convert, package librsvg2-bin)");
   return [opt] {
+    if (outputIsAnInput(opt->output, {opt->trace}, "snapshot")) return 1;
     bt::Diagnostics diagnostics;
     const std::optional<viz::Trace> trace = viz::readTrace(opt->trace, diagnostics);
     if (!trace) {

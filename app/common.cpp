@@ -1,8 +1,11 @@
 #include "app/common.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "bt/file_io.h"
 #include "viz/png_export.h"
@@ -55,6 +58,36 @@ bool writeOutput(const std::string& path, const std::string& text, const std::st
     return false;
   }
   return true;
+}
+
+std::optional<std::vector<std::uint64_t>> consecutiveSeeds(std::uint64_t first, int runs, const std::string& command) {
+  const auto more = static_cast<std::uint64_t>(std::max(runs, 1) - 1);
+  if (more > std::numeric_limits<std::uint64_t>::max() - first) {
+    std::cerr << "swarmbt " << command << ": --runs " << runs << " from seed " << first
+              << " goes past the largest seed, 18446744073709551615\n";
+    return std::nullopt;
+  }
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < runs; ++k) seeds.push_back(first + static_cast<std::uint64_t>(k));
+  return seeds;
+}
+
+std::vector<std::string> withLibraries(const std::string& file, const std::vector<std::string>& libraries) {
+  std::vector<std::string> inputs{file};
+  inputs.insert(inputs.end(), libraries.begin(), libraries.end());
+  return inputs;
+}
+
+bool outputIsAnInput(const std::string& output, const std::vector<std::string>& inputs, const std::string& command) {
+  if (output.empty() || output == "-") return false;
+  for (const std::string& input : inputs) {
+    std::error_code ec;
+    if (input.empty() || !std::filesystem::equivalent(output, input, ec) || ec) continue;
+    std::cerr << "swarmbt " << command << ": the output " << output << " is the input " << input
+              << "; write to another file (nothing was written)\n";
+    return true;
+  }
+  return false;
 }
 
 bool writePngBeside(const std::string& svgPath) {

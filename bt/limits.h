@@ -30,6 +30,11 @@ struct Limits {
   std::uint64_t max_gp_nodes = 2000000;
 };
 
+/// Longest exploration or control phase, seconds, that a scenario (`<Times>`) or a GP
+/// configuration (`<scenario t_sim= t_explore=>`) may ask for: one limit, so that a
+/// configuration that reads is never refused later by the scenario it makes.
+inline constexpr double kMaxPhaseSeconds = 1e5;
+
 /// The limits in force (the defaults unless setLimits was called).
 const Limits& limits();
 /// Replaces the limits; call it before any work starts (the app does, from its options).

@@ -282,8 +282,8 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
     } else if (name == "scenario") {
       Attributes a(*e, file, out);
       a.string("file", c.scenario_file);
-      a.real("t_sim", c.t_sim_s, 0.1, 1e6);
-      a.real("t_explore", c.t_explore_s, 0, 1e6);
+      a.real("t_sim", c.t_sim_s, 0.1, bt::kMaxPhaseSeconds);
+      a.real("t_explore", c.t_explore_s, 0, bt::kMaxPhaseSeconds);
       c.scenario_file = resolve(c.scenario_file, base_dir);
     } else if (name == "primitives") {
       Attributes a(*e, file, out);

@@ -576,5 +576,55 @@ TEST_F(CliTest, AnOutputDeviceStaysADevice) {
   }
 }
 
+// Item 12: an output that is an input is refused before anything is written, through links.
+TEST_F(CliTest, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
+  write("t.xml", kExploration);
+  fs::create_symlink("t.xml", work() / "link.xml");
+  const std::vector<std::vector<std::string>> commands = {{"expand", "t.xml", "-o", "./t.xml"},
+                                                          {"compact", "link.xml", "-o", "t.xml"},
+                                                          {"groot", "t.xml", "-o", "link.xml"},
+                                                          {"simulate", "t.xml", "--trace", "t.xml"},
+                                                          {"simulate", "t.xml", "--replay", "link.xml"}};
+  const std::vector<std::string> said = {"the output ./t.xml is the input t.xml", "the output t.xml is the input link.xml",
+                                         "the output link.xml is the input t.xml", "the output t.xml is the input t.xml",
+                                         "the output link.xml is the input t.xml"};
+  for (std::size_t i = 0; i < commands.size(); ++i) {
+    const Result r = run(commands[i]);
+    EXPECT_EQ(r.status, 1) << commands[i][0];
+    EXPECT_EQ(r.err, "swarmbt " + commands[i][0] + ": " + said[i] + "; write to another file (nothing was written)\n");
+    EXPECT_EQ(read("t.xml"), kExploration) << commands[i][0];
+  }
+  EXPECT_TRUE(fs::is_symlink(work() / "link.xml"));
+}
+
+// Item 12: seeds S, S+1, ... that would pass 2^64 - 1 are an error, not a wrap to seed 0.
+TEST_F(CliTest, RunSeedsPastTheLargestSeedAreAnError) {
+  write("t.xml", kExploration);
+  const Result r = run({"simulate", "t.xml", "--seed", "18446744073709551615", "--runs", "2"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "swarmbt simulate: --runs 2 from seed 18446744073709551615 goes past the largest seed, "
+                   "18446744073709551615\n");
+  const Result one = run({"simulate", "t.xml", "--seed", "18446744073709551615", "--runs", "1", "--json"});
+  EXPECT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.out.find("\"runs\":[{\"seed\":18446744073709551615,"), std::string::npos) << one.out;
+}
+
+// Item 12: a run folder that cannot be created is named with the reason.
+TEST_F(CliTest, ARunFolderThatCannotBeCreatedIsNamedWithTheReason) {
+  if (::geteuid() == 0) {
+    // root writes into read-only folders; a file in the way fails for everyone.
+    write("file", "x");
+    const Result r = run({"evolve", "--config", SWARMBT_SOURCE_DIR "/examples/gp/deliver.xml", "--out", "file/run", "--seed", "1"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("cannot create the run folder file/run: Not a directory"), std::string::npos) << r.err;
+    return;
+  }
+  fs::create_directory(work() / "ro");
+  fs::permissions(work() / "ro", fs::perms(0555));
+  const Result r = run({"evolve", "--config", SWARMBT_SOURCE_DIR "/examples/gp/deliver.xml", "--out", "ro/run", "--seed", "1"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("cannot create the run folder ro/run: Permission denied"), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace swarmbt

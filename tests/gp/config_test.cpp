@@ -164,6 +164,22 @@ TEST(ConfigTest, ErrorsNameFileLineElementAndWhatWasExpected) {
             }));
 }
 
+TEST(ConfigTest, PhaseTimesHaveTheScenariosLimitAndTheConfigurationsLine) {
+  // A configuration that reads is never refused later by the scenario it makes (that error
+  // named no file).
+  bt::Diagnostics out;
+  EXPECT_FALSE(gp::readConfigText("<evolution>\n  <scenario t_sim=\"1e6\" t_explore=\"100001\"/>\n</evolution>\n", "c.xml",
+                                  "", out));
+  std::vector<std::string> messages;
+  for (const auto& d : out) messages.push_back(d.format());
+  EXPECT_EQ(messages, (std::vector<std::string>{
+                          "c.xml:2: /evolution/scenario: t_sim must be a number in [0.100, 100000.000], got \"1e6\"",
+                          "c.xml:2: /evolution/scenario: t_explore must be a number in [0.000, 100000.000], got \"100001\"",
+                      }));
+  out.clear();
+  EXPECT_TRUE(gp::readConfigText("<evolution><scenario t_sim=\"100000\"/></evolution>", "c.xml", "", out));
+}
+
 TEST(ConfigTest, TheObjectiveBloatAndValidationSettingsAreChecked) {
   const char* text =
       "<evolution>\n"
