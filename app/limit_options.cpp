@@ -16,7 +16,9 @@ void addLimitOptions(CLI::App& app, bt::Limits& l) {
         ->group(group);
   };
   add("--max-nodes", l.max_nodes, "Nodes of a tree once SubTrees and behaviours are inlined", big);
-  add("--max-depth", l.max_depth, "Depth of a tree once inlined", bigInt);
+  // A deeper tree could not be written and read back (bt::kMaxReadableDepth), and the recursive
+  // walks (building, writing, the GP operators) stay this shallow.
+  add("--max-depth", l.max_depth, "Depth of a tree once inlined, at most 96", bt::kMaxReadableDepth);
   add("--max-nesting", l.max_nesting, "SubTrees and behaviours nested in each other", bigInt);
   add("--max-trees", l.max_trees, "Trees (or behaviours) in one file", big);
   add("--max-diagnostics", l.max_diagnostics, "Problems listed per file (the rest are counted)", big);

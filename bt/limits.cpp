@@ -11,6 +11,10 @@ Limits& current() {
 const Limits& limits() { return current(); }
 void setLimits(const Limits& limits) { current() = limits; }
 
+std::string depthHint() {
+  return limits().max_depth < kMaxReadableDepth ? " (--max-depth raises it)" : " (no file can hold a deeper tree)";
+}
+
 std::string quoted(std::string_view value) {
   const std::size_t most = limits().max_quoted_bytes;
   if (value.size() <= most) return std::string(value);

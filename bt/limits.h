@@ -9,12 +9,17 @@ namespace swarmbt::bt {
 /// Work and size limits on everything swarmbt reads (docs/reliability.md). An input over a
 /// limit gets one diagnostic naming the limit and the option that raises it, never
 /// unbounded work. The defaults are far above every shipped example and test.
+/// The deepest tree (edges from the top node, once inlined) that a written file can hold and
+/// tinyxml2 read back: its TINYXML2_MAX_ELEMENT_DEPTH is 100 elements (tinyxml2 9, Debian 12),
+/// and <root> and <BehaviorTree> hold the top node. The largest --max-depth, and its default.
+inline constexpr int kMaxReadableDepth = 96;
+
 struct Limits {
   /// Nodes of a tree once SubTrees and behaviours are inlined (--max-nodes).
   std::uint64_t max_nodes = 100000;
-  /// Depth of a tree once inlined, in edges from its top node (--max-depth). tinyxml2 reads
-  /// no file nested more than 500 deep, so a deeper expanded tree could not be read back.
-  int max_depth = 400;
+  /// Depth of a tree once inlined, in edges from its top node (--max-depth, at most
+  /// kMaxReadableDepth: a deeper expanded tree could not be read back).
+  int max_depth = kMaxReadableDepth;
   /// SubTrees and behaviours inside each other, on any path (--max-nesting).
   int max_nesting = 100;
   /// <BehaviorTree> elements in one file (--max-trees).
@@ -39,6 +44,10 @@ inline constexpr double kMaxPhaseSeconds = 1e5;
 const Limits& limits();
 /// Replaces the limits; call it before any work starts (the app does, from its options).
 void setLimits(const Limits& limits);
+
+/// The end of a too-deep diagnostic: " (--max-depth raises it)" while the limit is below
+/// kMaxReadableDepth, else " (no file can hold a deeper tree)".
+std::string depthHint();
 
 /// `value` for a diagnostic: whole when at most limits().max_quoted_bytes long, else its start,
 /// cut at a UTF-8 character boundary, then "..." and its length ("abc... (10485760 bytes)").

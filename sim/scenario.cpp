@@ -110,7 +110,7 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
             "the start region is too small for " + std::to_string(s.robots) + " robots (it needs " +
                 formatShortest(kAreaPerRobot_m2) + " m2 per robot)");
 
-  const std::string most = formatShortest(bt::kMaxPhaseSeconds);
+  const std::string most = std::to_string(static_cast<long long>(bt::kMaxPhaseSeconds));
   if (!(s.t_explore_s >= 0.0 && s.t_explore_s <= bt::kMaxPhaseSeconds))
     c.error(at.times, "/Scenario/Times", "explore must be between 0 and " + most + " s, got " + formatShortest(s.t_explore_s));
   if (!(s.t_sim_s >= kControlPeriod_s && s.t_sim_s <= bt::kMaxPhaseSeconds))

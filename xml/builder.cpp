@@ -95,7 +95,7 @@ class Builder {
                 " nodes once SubTrees and behaviours are inlined (--max-nodes raises the limit)";
     else if (depth_ > limits.max_depth)
       problem = "nodes nested more than " + std::to_string(limits.max_depth) +
-                " deep once SubTrees and behaviours are inlined (--max-depth raises the limit)";
+                " deep once SubTrees and behaviours are inlined" + bt::depthHint();
     if (problem.empty()) return true;
     error(e, problem);
     stopped_ = true;

@@ -82,7 +82,7 @@ std::optional<std::string> inlinedSizeProblem(const InlinedSize& size, const std
            " (--max-nodes raises it)";
   if (size.depth > limits.max_depth)
     return what + " is " + std::to_string(size.depth) + " nodes deep once SubTrees and behaviours are inlined, more than the limit of " +
-           std::to_string(limits.max_depth) + " (--max-depth raises it)";
+           std::to_string(limits.max_depth) + bt::depthHint();
   if (size.nesting > limits.max_nesting)
     return what + " nests SubTrees and behaviours " + std::to_string(size.nesting) + " deep, more than the limit of " +
            std::to_string(limits.max_nesting) + " (--max-nesting raises it)";

@@ -576,6 +576,29 @@ TEST_F(CliTest, AnOutputDeviceStaysADevice) {
   }
 }
 
+// Item 6: --max-depth stops at the deepest tree a file can hold, and a SubTree chain that
+// deep is checked, ticked and expanded into a file that reads back.
+TEST_F(CliTest, TheDeepestAcceptedTreeIsExpandedIntoAFileThatReadsBack) {
+  std::string text = "<root main_tree_to_execute=\"T0\">\n";
+  for (int k = 0; k < 96; ++k)
+    text += "<BehaviorTree ID=\"T" + std::to_string(k) + "\"><Inverter><SubTree ID=\"T" + std::to_string(k + 1) +
+            "\"/></Inverter></BehaviorTree>\n";
+  text += "<BehaviorTree ID=\"T96\"><AlwaysFailure/></BehaviorTree>\n</root>\n";
+  write("chain.xml", text);
+  const Result raised = run({"check", "chain.xml", "--max-depth", "97"});
+  EXPECT_EQ(raised.status, 1);
+  EXPECT_EQ(raised.err.substr(0, raised.err.find('\n')), "--max-depth: must be an integer in 1..96, got \"97\"");
+  const Result checked = run({"check", "chain.xml", "--max-nesting", "1000"});
+  EXPECT_EQ(checked.status, 0) << checked.err;
+  const Result ticked = run({"tick", "chain.xml", "--max-nesting", "1000"});
+  EXPECT_EQ(ticked.status, 0) << ticked.err;
+  EXPECT_NE(ticked.out.find("\"status\":\"FAILURE\""), std::string::npos) << ticked.out;  // 96 Inverters over a FAILURE
+  const Result expanded = run({"expand", "chain.xml", "--max-nesting", "1000", "-o", "flat.xml"});
+  EXPECT_EQ(expanded.status, 0) << expanded.err;
+  const Result back = run({"check", "flat.xml"});
+  EXPECT_EQ(back.status, 0) << back.err;
+}
+
 // Item 12: an output that is an input is refused before anything is written, through links.
 TEST_F(CliTest, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
   write("t.xml", kExploration);

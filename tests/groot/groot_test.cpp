@@ -496,8 +496,12 @@ TEST(GrootCommands, GrootAndCompactPrograms) {
   const std::string out = (scratchDir() / "o.xml").string();
   EXPECT_EQ(runSwarmbt("groot sample.xml --groot 2 -o '" + out + "'").status, 0);
   EXPECT_EQ(bt::readTextFile(out).value_or(""), readData("sample.groot2.leaf.xml"));
-  EXPECT_EQ(runSwarmbt("compact '" + out + "' -o '" + out + "'").status, 0);
-  EXPECT_EQ(bt::readTextFile(out).value_or(""), fmtText(readData("sample.xml")));
+  const std::string back_out = (scratchDir() / "back.xml").string();
+  EXPECT_EQ(runSwarmbt("compact '" + out + "' -o '" + back_out + "'").status, 0);
+  EXPECT_EQ(bt::readTextFile(back_out).value_or(""), fmtText(readData("sample.xml")));
+  // Never over its own input (docs/reliability.md, "Files"): refused, the file kept.
+  EXPECT_EQ(runSwarmbt("compact '" + out + "' -o '" + out + "'").status, 1);
+  EXPECT_EQ(bt::readTextFile(out).value_or(""), readData("sample.groot2.leaf.xml"));
   // Bad flags are refused.
   EXPECT_NE(runSwarmbt("groot sample.xml --groot 3").status, 0);
   EXPECT_NE(runSwarmbt("groot sample.xml --behaviours tree").status, 0);

@@ -125,20 +125,24 @@ TEST(HostileTreeTest, AllowedDoublingTreesStillBuildAndCheckTheSame) {
 }
 
 TEST(HostileTreeTest, DeepInlinedTreesAreRefused) {
-  // 300 trees, each an Inverter over the next: 299 SubTree levels, 300 nodes deep.
-  const int n = 300;
+  // 100 trees, each an Inverter over the next: 99 SubTree levels, 99 edges deep. By default
+  // the limit is the deepest tree a written file can hold (96: tinyxml2 reads 100 elements).
+  const int n = 100;
   const std::string text = trees(n, [&](int k) {
     return k + 1 < n ? "<Inverter><SubTree ID=\"T" + std::to_string(k + 1) + "\"/></Inverter>" : leaf();
   });
-  bt::Limits raised;
-  raised.max_nesting = 1000;
-  raised.max_depth = 200;
-  bt::setLimits(raised);
+  EXPECT_EQ(bt::limits().max_depth, bt::kMaxReadableDepth);
+  EXPECT_EQ(readProblems(text), std::vector<std::string>{
+                                    "t.xml:2: /BehaviorTree[T0]: the main tree T0 is 99 nodes deep once SubTrees and "
+                                    "behaviours are inlined, more than the limit of 96 (no file can hold a deeper tree)"});
+  bt::Limits lowered;
+  lowered.max_depth = 50;
+  bt::setLimits(lowered);
   const auto problems = readProblems(text);
   bt::setLimits({});
   EXPECT_EQ(problems, std::vector<std::string>{
-                          "t.xml:2: /BehaviorTree[T0]: the main tree T0 is 299 nodes deep once SubTrees and "
-                          "behaviours are inlined, more than the limit of 200 (--max-depth raises it)"});
+                          "t.xml:2: /BehaviorTree[T0]: the main tree T0 is 99 nodes deep once SubTrees and "
+                          "behaviours are inlined, more than the limit of 50 (--max-depth raises it)"});
 }
 
 /// A library of behaviours B0 .. B(n-1): Bk uses B(k+1) twice; the last is `last`.
