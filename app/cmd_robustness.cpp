@@ -14,6 +14,7 @@
 
 #include "app/command.h"
 #include "app/common.h"
+#include "bt/limits.h"
 #include "app/evaluation_bytes.h"
 #include "app/mpi_farm.h"
 #include "app/number_options.h"
@@ -89,7 +90,7 @@ std::optional<Setup> prepare(const RobustnessOptions& o) {
   Setup setup;
   setup.axis = sim::findNoiseAxis(o.axis);
   if (!setup.axis) {
-    fail("unknown axis \"" + o.axis + "\" (expected " + sim::noiseAxisNames() + ")");
+    fail("unknown axis \"" + bt::quoted(o.axis) + "\" (expected " + sim::noiseAxisNames() + ")");
     return std::nullopt;
   }
   if (o.values.has_value() == o.values_file.has_value()) {

@@ -1,5 +1,6 @@
 #include "app/robustness_values.h"
 
+#include "bt/limits.h"
 #include "bt/number_reader.h"
 #include "bt/trim.h"
 #include "sim/number_format.h"
@@ -12,7 +13,7 @@ using bt::trim;
 
 std::optional<double> number(std::string_view text, const std::string& where, std::string& error) {
   const auto v = bt::readReal(text);
-  if (!v) error = where + ": \"" + std::string(text) + "\" is not a number";
+  if (!v) error = where + ": \"" + bt::quoted(text) + "\" is not a number";
   return v;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bt/limits.h"
+
 namespace swarmbt::bt {
 
 Json jsonNumber(double v) {
@@ -52,6 +54,12 @@ Json parseJson(std::string_view text, std::string* error) {
       const std::size_t column = what.find("column ");
       const std::size_t colon = column == std::string::npos ? std::string::npos : what.find(": ", column);
       if (colon != std::string::npos) what.erase(0, colon + 2);
+      // "...; last read: '<the input read so far>'" repeats input: quoted like every input value.
+      constexpr std::string_view kLastRead = "; last read: '";
+      if (const std::size_t at = what.find(kLastRead); at != std::string::npos && what.back() == '\'') {
+        const std::size_t from = at + kLastRead.size();
+        what = what.substr(0, from) + quoted(std::string_view(what).substr(from, what.size() - from - 1)) + "'";
+      }
       *error = "column " + std::to_string(e.byte == 0 ? 1 : e.byte) + ": " + what;
     }
     return Json(Json::value_t::discarded);

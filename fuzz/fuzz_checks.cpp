@@ -21,6 +21,17 @@ const xml::BehaviourLibrary& shipped() {
 
 std::string firstProblem(const bt::Diagnostics& d) { return d.empty() ? "(no diagnostic)" : d.front().format(); }
 
+/// Every diagnostic line stays short whatever the input: each input value in it is quoted by
+/// bt::quoted, and an element path keeps 11 of its steps (docs/reliability.md).
+Failure shortLines(const bt::Diagnostics& diagnostics) {
+  for (const bt::Diagnostic& d : diagnostics) {
+    const std::string line = d.format();
+    if (line.size() > d.file.size() + kLongestDiagnostic)
+      return "a diagnostic line of " + std::to_string(line.size()) + " bytes: " + line.substr(0, 300) + "...";
+  }
+  return std::nullopt;
+}
+
 /// The properties of a document that read without a diagnostic.
 Failure checkDocument(const xml::TreeDocument& doc, const xml::BehaviourLibrary& library) {
   bt::Diagnostics out;
@@ -51,6 +62,7 @@ void setFuzzLimits() {
 Failure checkTreeInput(std::string_view text) {
   bt::Diagnostics out;
   const auto doc = xml::readTreeText(text, "fuzz.xml", shipped(), out);
+  if (auto f = shortLines(out)) return f;
   if (doc.has_value() != out.empty()) return "a document and diagnostics disagree: " + firstProblem(out);
   if (out.size() > bt::limits().max_diagnostics + 1) return "more diagnostics than the limit";
   return doc ? checkDocument(*doc, shipped()) : std::nullopt;
@@ -61,6 +73,7 @@ Failure checkLibraryInput(std::string_view text) {
   const std::size_t before = library.all().size();
   bt::Diagnostics out;
   const bool loaded = library.load(text, "fuzz-library.xml", out);
+  if (auto f = shortLines(out)) return f;
   if (loaded != out.empty()) return "load() and its diagnostics disagree: " + firstProblem(out);
   if (!loaded) return library.all().size() == before ? std::nullopt : Failure("a failed load added behaviours");
   // Every new behaviour, called with the sample arguments its body was checked with, builds.
@@ -83,6 +96,7 @@ Failure checkLibraryInput(std::string_view text) {
 Failure checkScenarioInput(std::string_view text) {
   bt::Diagnostics out;
   const auto s = sim::readScenarioText(text, "fuzz-scenario.xml", out);
+  if (auto f = shortLines(out)) return f;
   if (s.has_value() != out.empty()) return "a scenario and diagnostics disagree: " + firstProblem(out);
   if (!s) return std::nullopt;
   const std::string once = sim::writeScenarioText(*s);
@@ -95,6 +109,7 @@ Failure checkScenarioInput(std::string_view text) {
 Failure checkConfigInput(std::string_view text) {
   bt::Diagnostics out;
   const auto c = gp::readConfigText(text, "fuzz-config.xml", "", out);
+  if (auto f = shortLines(out)) return f;
   if (c.has_value() != out.empty()) return "a configuration and diagnostics disagree: " + firstProblem(out);
   if (!c) return std::nullopt;
   const std::string once = gp::writeConfigText(*c, shipped());
@@ -108,6 +123,7 @@ Failure checkConfigInput(std::string_view text) {
 Failure checkTraceInput(std::string_view text) {
   bt::Diagnostics out;
   const auto t = viz::parseTrace(text, "fuzz.jsonl", out);
+  if (auto f = shortLines(out)) return f;
   if (t.has_value() != out.empty()) return "a trace and diagnostics disagree: " + firstProblem(out);
   if (t && t->steps.empty()) return "a trace without steps was accepted";
   // Every accepted trace can be drawn: its first and last step (a hang or a crash here is

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,6 +25,10 @@ Failure checkScenarioInput(std::string_view text);
 Failure checkConfigInput(std::string_view text);
 /// The trace reader (swarmbt simulate --trace files).
 Failure checkTraceInput(std::string_view text);
+
+/// The longest a diagnostic line may be besides its file name, with the default
+/// --max-quoted-bytes (80): a property of every reader above.
+inline constexpr std::size_t kLongestDiagnostic = 2000;
 
 /// Limits the fuzz targets run under: the defaults, with fewer nodes, so that one input
 /// stays within libFuzzer's time budget (the properties hold under any limits).

@@ -64,7 +64,7 @@ class Attributes {
       if (!known_.count(a->Name())) {
         std::string list;
         for (const auto& k : order_) list += (list.empty() ? "" : ", ") + k;
-        report(std::string("unknown attribute ") + a->Name() + " (expected " + (list.empty() ? "none" : list) + ")");
+        report("unknown attribute " + bt::quoted(a->Name()) + " (expected " + (list.empty() ? "none" : list) + ")");
       }
   }
 
@@ -112,7 +112,7 @@ class Attributes {
     const std::string_view s = trim(text);
     if (s == "true") into = true;
     else if (s == "false") into = false;
-    else report(std::string(name) + " must be true or false, got \"" + text + "\"");
+    else report(std::string(name) + " must be true or false, got \"" + bt::quoted(text) + "\"");
   }
   template <std::size_t N>
   void choice(const char* name, std::string& into, const char* const (&names)[N]) {
@@ -126,7 +126,7 @@ class Attributes {
       }
       list += (list.empty() ? "" : ", ") + std::string(n);
     }
-    report(std::string(name) + " must be one of " + list + ", got \"" + text + "\"");
+    report(std::string(name) + " must be one of " + list + ", got \"" + bt::quoted(text) + "\"");
   }
   void string(const char* name, std::string& into) {
     if (const char* text = take(name)) into = text;
@@ -142,7 +142,7 @@ class Attributes {
   std::string path() const {
     std::string p;
     for (const XMLElement* x = &e_; x; x = x->Parent() ? x->Parent()->ToElement() : nullptr)
-      p = "/" + std::string(x->Name()) + p;
+      p = "/" + bt::quoted(x->Name()) + p;
     return p;
   }
 
@@ -219,7 +219,7 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
   }
   if (std::strcmp(root->Name(), "evolution") != 0) {
     out.push_back({file, root->GetLineNum(), "", std::string("expected <evolution> as the document element, got <") +
-                                                     root->Name() + ">"});
+                                                     bt::quoted(root->Name()) + ">"});
     return std::nullopt;
   }
   GpConfig c = thesisConfig();
@@ -227,13 +227,14 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
   std::set<std::string> seen;
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string name = e->Name();
+    const std::string shown = bt::quoted(name);  // in messages
     const bool repeatable = name == "library";
     if (!repeatable && !seen.insert(name).second) {
-      out.push_back({file, e->GetLineNum(), "/evolution/" + name, "<" + name + "> appears twice"});
+      out.push_back({file, e->GetLineNum(), "/evolution/" + shown, "<" + shown + "> appears twice"});
       continue;
     }
     if (name != "primitives" && name != "seed_tree" && e->FirstChildElement())
-      out.push_back({file, e->GetLineNum(), "/evolution/" + name, "<" + name + "> takes no child elements"});
+      out.push_back({file, e->GetLineNum(), "/evolution/" + shown, "<" + shown + "> takes no child elements"});
     if (name == "run") {
       Attributes a(*e, file, out);
       a.integer("generations", c.generations, 1, 1000000);
@@ -292,14 +293,14 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
       std::set<std::string> lists;
       for (const XMLElement* l = e->FirstChildElement(); l; l = l->NextSiblingElement()) {
         const std::string list = l->Name();
-        const std::string path = "/evolution/primitives/" + list;
+        const std::string path = "/evolution/primitives/" + bt::quoted(list);
         std::vector<std::string>* into = list == "functions"   ? &c.primitives.functions
                                          : list == "terminals" ? &c.primitives.terminals
                                          : list == "entries"   ? &c.primitives.entries
                                                                : nullptr;
         if (!into) {
           out.push_back({file, l->GetLineNum(), path,
-                         "unexpected element <" + list + "> (expected <functions>, <terminals>, <entries>)"});
+                         "unexpected element <" + bt::quoted(list) + "> (expected <functions>, <terminals>, <entries>)"});
           continue;
         }
         if (!lists.insert(list).second) out.push_back({file, l->GetLineNum(), path, "<" + list + "> appears twice"});
@@ -326,8 +327,8 @@ std::optional<GpConfig> readConfigText(std::string_view text, const std::string&
       }
       c.seed_tree_file = resolve(c.seed_tree_file, base_dir);
     } else {
-      out.push_back({file, e->GetLineNum(), "/evolution/" + name,
-                     "unexpected element <" + name +
+      out.push_back({file, e->GetLineNum(), "/evolution/" + shown,
+                     "unexpected element <" + shown +
                          "> (expected run, evaluation, objective, scenario, breeding, bloat, depth, primitives, "
                          "validation, final_validation, library, seed_tree)"});
     }

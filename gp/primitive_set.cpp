@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bt/limits.h"
 #include "nodes/manifest.h"
 #include "nodes/robot_blackboard.h"
 #include "xml/values.h"
@@ -35,7 +36,7 @@ std::optional<PrimitiveSet> PrimitiveSet::make(const PrimitiveSelection& selecti
   std::vector<std::string> seen;
   auto duplicate = [&](const std::string& name) {
     if (std::find(seen.begin(), seen.end(), name) != seen.end()) {
-      report(name + " is listed twice");
+      report(bt::quoted(name) + " is listed twice");
       return true;
     }
     seen.push_back(name);
@@ -46,11 +47,11 @@ std::optional<PrimitiveSet> PrimitiveSet::make(const PrimitiveSelection& selecti
     if (duplicate(name)) continue;
     const nodes::NodeSpec* spec = nodes::findNode(name);
     if (!spec || spec->name != name) {
-      report("functions: unknown control node " + name);
+      report("functions: unknown control node " + bt::quoted(name));
       continue;
     }
     if (spec->leaf()) {
-      report("functions: " + name + " is an execution node; list it under terminals");
+      report("functions: " + bt::quoted(name) + " is an execution node; list it under terminals");
       continue;
     }
     const int max = spec->max_children < 0 ? selection.max_children
@@ -62,18 +63,18 @@ std::optional<PrimitiveSet> PrimitiveSet::make(const PrimitiveSelection& selecti
     if (duplicate(name)) continue;
     if (const nodes::NodeSpec* spec = nodes::findNode(name); spec && spec->name == name) {
       if (!spec->leaf()) {
-        report("terminals: " + name + " is a control node; list it under functions");
+        report("terminals: " + bt::quoted(name) + " is a control node; list it under functions");
         continue;
       }
       set.terminals_.push_back({name, typesOf(*spec), 0, 0, spec->kind == nodes::NodeKind::Condition});
     } else if (const xml::Behaviour* b = library.find(name)) {
       if (b->gp == xml::GpUse::Never) {
-        report("terminals: behaviour " + name + " is never a GP primitive (it is part of the fixed frame)");
+        report("terminals: behaviour " + bt::quoted(name) + " is never a GP primitive (it is part of the fixed frame)");
         continue;
       }
       set.terminals_.push_back({name, b->params, 0, 0, b->kind == nodes::NodeKind::Condition});
     } else {
-      report("terminals: unknown node or behaviour " + name);
+      report("terminals: unknown node or behaviour " + bt::quoted(name));
     }
   }
 
@@ -82,7 +83,7 @@ std::optional<PrimitiveSet> PrimitiveSet::make(const PrimitiveSelection& selecti
     if (duplicate("{" + name + "}")) continue;
     const auto it = std::find_if(schema.begin(), schema.end(), [&](const bt::EntrySpec& e) { return e.name == name; });
     if (it == schema.end()) {
-      report("entries: unknown blackboard entry " + name);
+      report("entries: unknown blackboard entry " + bt::quoted(name));
       continue;
     }
     const bool vector = it->type == bt::ValueType::Vector;

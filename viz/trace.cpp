@@ -5,6 +5,7 @@
 
 #include "bt/file_io.h"
 #include "bt/json.h"
+#include "bt/limits.h"
 
 namespace swarmbt::viz {
 
@@ -271,7 +272,7 @@ std::optional<Trace> parseTrace(std::string_view text, const std::string& file, 
       const std::string type = found->get<std::string>();
       if (!have_header) {
         if (type != "header")
-          throw LineError{"type", "the first line of a trace must be the header, got \"" + type + "\""};
+          throw LineError{"type", "the first line of a trace must be the header, got \"" + bt::quoted(type) + "\""};
         trace.header = readHeader(value);
         have_header = true;
       } else if (have_summary) {
@@ -286,7 +287,7 @@ std::optional<Trace> parseTrace(std::string_view text, const std::string& file, 
         have_summary = true;
         summary_line = line_no;
       } else {
-        throw LineError{"type", "expected \"step\" or \"summary\", got \"" + type + "\""};
+        throw LineError{"type", "expected \"step\" or \"summary\", got \"" + bt::quoted(type) + "\""};
       }
     } catch (const LineError& e) {
       report(line_no, e.path, e.message);

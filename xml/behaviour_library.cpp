@@ -124,7 +124,7 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
       continue;
     }
     if (nodes::findNode(b.name) || b.name == "SubTree") {
-      report(*t, "behaviour " + b.name + " has the name of a primitive node");
+      report(*t, "behaviour " + bt::quoted(b.name) + " has the name of a primitive node");
       continue;
     }
     // Names the tree reader gives a meaning of its own (explicit syntax, Groot's forms): a
@@ -132,14 +132,14 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
     for (const char* reserved : {"SubTreePlus", "Action", "Condition", "Control", "Decorator",
                                  "BehaviorTree", "root", "TreeNodesModel", "Parallel", "ParallelAll"})
       if (b.name == reserved) {
-        report(*t, "behaviour " + b.name + " has a name the tree reader reserves");
+        report(*t, "behaviour " + bt::quoted(b.name) + " has a name the tree reader reserves");
         b.name.clear();
       }
     if (b.name.empty()) continue;
     const Behaviour* earlier = find(b.name);
     if (const auto it = addedIndex.find(b.name); it != addedIndex.end()) earlier = &added[it->second];
     if (earlier) {
-      report(*t, "behaviour " + b.name + " is already defined at " + earlier->file + ":" + std::to_string(earlier->line));
+      report(*t, "behaviour " + bt::quoted(b.name) + " is already defined at " + earlier->file + ":" + std::to_string(earlier->line));
       continue;
     }
     const char* kind = t->Attribute("kind");
@@ -194,7 +194,7 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
     int children = 0;
     for (const tinyxml2::XMLElement* c = t->FirstChildElement(); c; c = c->NextSiblingElement()) ++children;
     if (children != 1) {
-      report(*t, "behaviour " + b.name + " must have exactly one child (its body), has " + std::to_string(children));
+      report(*t, "behaviour " + bt::quoted(b.name) + " must have exactly one child (its body), has " + std::to_string(children));
       continue;
     }
     b.body = t->FirstChildElement();
@@ -218,7 +218,7 @@ bool BehaviourLibrary::load(std::string_view text, const std::string& file, bt::
   InlinedSizes sizes(*this);
   for (std::size_t i = old; i < behaviours_.size(); ++i) {
     const Behaviour& b = behaviours_[i];
-    if (const auto problem = inlinedSizeProblem(sizes.ofBehaviour(b), "behaviour " + b.name))
+    if (const auto problem = inlinedSizeProblem(sizes.ofBehaviour(b), "behaviour " + bt::quoted(b.name)))
       report(*b.body->Parent()->ToElement(), *problem);
   }
   if (out.size() != before) return rollBack();

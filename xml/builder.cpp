@@ -157,7 +157,7 @@ class Builder {
         error(e, "unknown attribute " + bt::quoted(name) + " (" + std::string(what) + " takes " + argList(count) + ")");
         good = false;
       } else if (static_cast<std::size_t>(k) >= count) {
-        error(e, std::string("unexpected attribute ") + name + ": " + std::string(what) + " takes " + argList(count));
+        error(e, "unexpected attribute " + bt::quoted(name) + ": " + std::string(what) + " takes " + argList(count));
         good = false;
       }
     }
@@ -216,17 +216,17 @@ std::optional<nodes::Arg> Builder::resolve(const XMLElement& e, std::size_t inde
     }
     const auto entry = blackboard_.find(ref->name);
     if (!entry) {
-      error(e, attr + ": unknown blackboard entry {" + ref->name + "}");
+      error(e, attr + ": unknown blackboard entry {" + bt::quoted(ref->name) + "}");
       return std::nullopt;
     }
     const bt::EntrySpec& spec = blackboard_.spec(*entry);
     const bool isVector = spec.type == bt::ValueType::Vector;
     if (isVector != t.vector) {
-      error(e, attr + " must be a " + kind + " entry, but {" + ref->name + "} is a " + (isVector ? "vector" : "scalar"));
+      error(e, attr + " must be a " + kind + " entry, but {" + bt::quoted(ref->name) + "} is a " + (isVector ? "vector" : "scalar"));
       return std::nullopt;
     }
     if (t.write && spec.access != bt::Access::ReadWrite) {
-      error(e, attr + " is written, but {" + ref->name + "} is read-only");
+      error(e, attr + " is written, but {" + bt::quoted(ref->name) + "} is read-only");
       return std::nullopt;
     }
     if (t.write) {
@@ -306,12 +306,12 @@ bt::Node* Builder::visitBehaviour(const XMLElement& e, const Behaviour& b) {
   for (const Call& c : calls_)
     if (c.behaviour == &b) {
       std::string chain;
-      for (const Call& d : calls_) chain += d.behaviour->name + " -> ";
-      error(e, "behaviour " + b.name + " uses itself (" + chain + b.name + ")");
+      for (const Call& d : calls_) chain += bt::quoted(d.behaviour->name) + " -> ";
+      error(e, "behaviour " + bt::quoted(b.name) + " uses itself (" + chain + bt::quoted(b.name) + ")");
       return nullptr;
     }
-  bool good = checkChildren(e, 0, 0, "behaviour " + b.name);
-  good = checkAttributes(e, b.params.size(), b.name) && good;
+  bool good = checkChildren(e, 0, 0, "behaviour " + bt::quoted(b.name));
+  good = checkAttributes(e, b.params.size(), bt::quoted(b.name)) && good;
   Call call{&b, {}};
   for (std::size_t i = 0; i < b.params.size(); ++i) {
       if (!e.Attribute(argName(i).c_str())) continue;  // reported above
@@ -345,7 +345,7 @@ bt::Node* Builder::visitSubTree(const XMLElement& e) {
   }
   for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next())
     if (std::strcmp(a->Name(), "ID") != 0 && std::strcmp(a->Name(), "name") != 0) {
-      error(e, std::string("unknown attribute ") + a->Name() + " on SubTree (port remapping is not supported; every tree shares the robot's blackboard)");
+      error(e, "unknown attribute " + bt::quoted(a->Name()) + " on SubTree (port remapping is not supported; every tree shares the robot's blackboard)");
       return nullptr;
     }
   if (e.FirstChildElement()) {
@@ -354,15 +354,15 @@ bt::Node* Builder::visitSubTree(const XMLElement& e) {
   }
   const XMLElement* target = trees_.find(e, id);
   if (!target) {
-    error(e, std::string("SubTree names no tree: \"") + id + "\"");
+    error(e, "SubTree names no tree: \"" + bt::quoted(id) + "\"");
     return nullptr;
   }
   if (!followSubtrees_) return nullptr;
   if (!nestingWithinLimits(e)) return nullptr;
   if (std::find(subtrees_.begin(), subtrees_.end(), id) != subtrees_.end()) {
     std::string chain;
-    for (const auto& s : subtrees_) chain += s + " -> ";
-    error(e, std::string("SubTree ") + id + " recurses (" + chain + id + ")");
+    for (const auto& s : subtrees_) chain += bt::quoted(s) + " -> ";
+    error(e, "SubTree " + bt::quoted(id) + " recurses (" + chain + bt::quoted(id) + ")");
     return nullptr;
   }
   const XMLElement* body = target->FirstChildElement();

@@ -3,6 +3,8 @@
 #include <cstring>
 #include <vector>
 
+#include "bt/limits.h"
+
 namespace swarmbt::xml {
 namespace {
 
@@ -10,7 +12,7 @@ std::string step(const tinyxml2::XMLElement& e) {
   const char* name = e.Name();
   if (std::strcmp(name, "BehaviorTree") == 0) {
     const char* id = e.Attribute("ID");
-    return id ? std::string("BehaviorTree[") + id + "]" : std::string("BehaviorTree");
+    return id ? "BehaviorTree[" + bt::quoted(id) + "]" : std::string("BehaviorTree");
   }
   const tinyxml2::XMLNode* parent = e.Parent();
   int index = 0, same = 0;
@@ -20,7 +22,7 @@ std::string step(const tinyxml2::XMLElement& e) {
       if (s == &e) index = same;
     }
   }
-  std::string out = name;
+  std::string out = bt::quoted(name);
   if (same > 1) out += "[" + std::to_string(index) + "]";
   return out;
 }
@@ -34,8 +36,19 @@ std::string elementPath(const tinyxml2::XMLElement& element) {
     steps.push_back(step(*e));
     if (std::strcmp(e->Name(), "BehaviorTree") == 0) break;
   }
+  // A deep element's path keeps its first and last steps: every step may hold a quoted name,
+  // and a diagnostic line stays short at any depth.
+  constexpr std::size_t kHead = 3, kTail = 8;
   std::string path;
-  for (auto it = steps.rbegin(); it != steps.rend(); ++it) path += "/" + *it;
+  const std::size_t n = steps.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (n > kHead + kTail + 1 && i == kHead) {
+      path += "/... (" + std::to_string(n - kHead - kTail) + " more)";
+      i = n - kTail - 1;
+      continue;
+    }
+    path += "/" + steps[n - 1 - i];
+  }
   return path;
 }
 

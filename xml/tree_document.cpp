@@ -75,7 +75,7 @@ class Normaliser {
     }
     const bool leafTag = tag == "Action" || tag == "Condition";
     if (!expected.empty() && (leafTag ? expected != "Action or Condition" : expected != tag)) {
-      report(e, "<" + tag + " ID=\"" + name + "\">: " + name + " is a" + (expected[0] == 'A' ? "n " : " ") + expected +
+      report(e, "<" + tag + " ID=\"" + bt::quoted(name) + "\">: " + bt::quoted(name) + " is a" + (expected[0] == 'A' ? "n " : " ") + expected +
                     " node");
     }
     e.SetName(name.c_str());
@@ -91,7 +91,7 @@ class Normaliser {
       if (const tinyxml2::XMLText* t = n->ToText();
           t && (t->CData() || std::string_view(t->Value()).find_first_not_of(" \t\r\n") != std::string_view::npos)) {
         report(e, std::string(t->CData() ? "CDATA" : "text") + " \"" + bt::quoted(t->Value()) + "\" inside <" +
-                      e.Name() + ">: a node has attributes and child elements only");
+                      bt::quoted(e.Name()) + ">: a node has attributes and child elements only");
         return;
       }
   }
@@ -212,7 +212,7 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
   if (const XMLElement* extra = top->NextSiblingElement()) {
     // tinyxml2 accepts several document elements; all but the first would be lost.
     out.push_back({file, extra->GetLineNum(), "",
-                   std::string("malformed XML: a second document element <") + extra->Name() +
+                   "malformed XML: a second document element <" + bt::quoted(extra->Name()) +
                        "> (a file holds one <root> or one <BehaviorTree>)"});
     return std::nullopt;
   }
@@ -224,7 +224,7 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
     if (!top->Attribute("ID")) top->SetAttribute("ID", "MainTree");
     top = root;
   } else if (!is(*top, "root")) {
-    report(*top, std::string("expected <root> or <BehaviorTree> as the document element, got <") + top->Name() + ">");
+    report(*top, std::string("expected <root> or <BehaviorTree> as the document element, got <") + bt::quoted(top->Name()) + ">");
     return std::nullopt;
   }
 
@@ -310,7 +310,7 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
     const XMLElement* main = doc.tree(doc.main_);
     InlinedSizes sizes(library);
     if (main && main->FirstChildElement())
-      if (const auto problem = inlinedSizeProblem(sizes.ofTree(*main->FirstChildElement()), "the main tree " + doc.main_)) {
+      if (const auto problem = inlinedSizeProblem(sizes.ofTree(*main->FirstChildElement()), "the main tree " + bt::quoted(doc.main_))) {
         report(*main, *problem);
         return failed();
       }
@@ -354,7 +354,7 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
         std::string chain;
         auto on = std::find_if(path.begin(), path.end(), [&](const Step& p) { return *p.id == target->first; });
         for (; on != path.end(); ++on) chain += bt::quoted(*on->id) + " -> ";
-        report(*r, "SubTree " + target->first + " recurses (" + chain + target->first + ")");
+        report(*r, "SubTree " + bt::quoted(target->first) + " recurses (" + chain + bt::quoted(target->first) + ")");
       } else if (s == 0) {
         s = 1;
         path.push_back({&target->first, 0});

@@ -599,6 +599,24 @@ TEST_F(CliTest, TheDeepestAcceptedTreeIsExpandedIntoAFileThatReadsBack) {
   EXPECT_EQ(back.status, 0) << back.err;
 }
 
+// Item 8: a long command-line value is quoted by its start and length, as in files.
+TEST_F(CliTest, LongCommandLineValuesAreQuotedByTheirStart) {
+  write("t.xml", kExploration);
+  const std::string nines(5000, '9');
+  const std::string shown = std::string(80, '9') + "... (5000 bytes)";
+  const Result seed = run({"simulate", "t.xml", "--seed", nines});
+  EXPECT_EQ(seed.status, 1);
+  EXPECT_EQ(seed.err.substr(0, seed.err.find('\n')),
+            "--seed: must be an integer in 0..18446744073709551615, got \"" + shown + "\"");
+  const Result values = run({"robustness", "t.xml", "--axis", "loss", "--values", "0," + nines + "x"});
+  EXPECT_EQ(values.status, 1);
+  EXPECT_EQ(values.err, "swarmbt robustness: --values: \"" + std::string(80, '9') + "... (5001 bytes)\" is not a number\n");
+  const Result axis = run({"robustness", "t.xml", "--axis", std::string(5000, 'a'), "--values", "0"});
+  EXPECT_EQ(axis.status, 1);
+  EXPECT_EQ(axis.err.substr(0, axis.err.find(" (expected")),
+            "swarmbt robustness: unknown axis \"" + std::string(80, 'a') + "... (5000 bytes)\"");
+}
+
 // Item 12: an output that is an input is refused before anything is written, through links.
 TEST_F(CliTest, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
   write("t.xml", kExploration);

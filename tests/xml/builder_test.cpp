@@ -194,6 +194,20 @@ TEST(BuilderTest, ElementPathsNameTreesAndIndexSameNamedSiblings) {
   tinyxml2::XMLDocument detached;
   detached.Parse("<Sequence><Stop/><Stop/></Sequence>");
   EXPECT_EQ(xml::elementPath(*detached.RootElement()->LastChildElement()), "/Sequence/Stop[2]");
+  // A deep path keeps its first 3 and last 8 steps; a long name is quoted.
+  std::string deep = "<BehaviorTree ID=\"" + std::string(100, 'M') + "\">";
+  for (int k = 0; k < 20; ++k) deep += "<Inverter>";
+  deep += "<" + std::string(100, 'x') + "/>";
+  for (int k = 0; k < 20; ++k) deep += "</Inverter>";
+  deep += "</BehaviorTree>";
+  tinyxml2::XMLDocument d;
+  ASSERT_EQ(d.Parse(deep.c_str()), tinyxml2::XML_SUCCESS);
+  const tinyxml2::XMLElement* leaf = d.RootElement();
+  while (leaf->FirstChildElement()) leaf = leaf->FirstChildElement();
+  std::string expected = "/BehaviorTree[" + std::string(80, 'M') + "... (100 bytes)]/Inverter/Inverter/... (11 more)";
+  for (int k = 0; k < 7; ++k) expected += "/Inverter";
+  expected += "/" + std::string(80, 'x') + "... (100 bytes)";
+  EXPECT_EQ(xml::elementPath(*leaf), expected);
 }
 
 }  // namespace

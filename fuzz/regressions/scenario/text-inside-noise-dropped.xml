@@ -1,0 +1,1 @@
+<Scenario><Noise loss="0.1">loss=0.5<Failures robots="2"/></Noise><Load porters="2" x="0" y="0"/></Scenario>
