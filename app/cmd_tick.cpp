@@ -116,7 +116,7 @@ const bool kRegistered = registerCommand(
            ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
        addLibraryOption(sub, o->libraries);
        sub.footer("Entries not set hold what a robot sensing nothing reads: vprox=[0;0], vattr=vrecr=vhome=vlift=[1;0], "
-                  "sn=sr=sp=0. pvote and vvote are reset to 0 before every tick. Vectors print as [r, theta], "
+                  "sn=sr=sp=sg=0. pvote and vvote are reset to 0 before every tick. Vectors print as [r, theta], "
                   "theta in radians in [-pi, pi).");
        return [o] { return runTick(*o); };
      }});

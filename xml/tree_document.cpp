@@ -9,6 +9,7 @@
 #include "bt/diagnostic_cap.h"
 #include "bt/file_io.h"
 #include "bt/limits.h"
+#include "bt/trim.h"
 #include "nodes/manifest.h"
 #include "xml/builder.h"
 #include "xml/element_path.h"
@@ -234,7 +235,12 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
   for (XMLElement* e = top->FirstChildElement(); e;) {
     XMLElement* next = e->NextSiblingElement();
     if (is(*e, "TreeNodesModel")) {
-      top->DeleteChild(e);  // a palette for Groot; `swarmbt groot` writes it anew
+      // A palette for Groot; `swarmbt groot` writes it anew. Groot 2's title comment right
+      // before it goes with it; any other comment is the user's and stays.
+      if (tinyxml2::XMLNode* before = e->PreviousSibling(); before && before->ToComment() &&
+                                                             bt::trim(before->Value()) == "Description of Node Models")
+        top->DeleteChild(before);
+      top->DeleteChild(e);
     } else if (is(*e, "BehaviorTree")) {
       trees.push_back(e);
     } else {

@@ -269,6 +269,17 @@ TEST(RoundTripTest, TreeNodesModelIsDropped) {
 </root>)";
   EXPECT_EQ(canonical(text), "<root main_tree_to_execute=\"A\">\n  <BehaviorTree ID=\"A\">\n    <Mulav arg0=\"{vvote}\" "
                              "arg1=\"{vzero}\" arg2=\"1.000\" arg3=\"{vprox}\"/>\n  </BehaviorTree>\n</root>\n");
+  // Groot 2's title comment of its model goes with it (issue 30 item 12); other comments stay.
+  const std::string groot = R"(<root main_tree_to_execute="A">
+  <!-- the tree -->
+  <BehaviorTree ID="A"><Stop/></BehaviorTree>
+  <!-- mine -->
+  <!-- Description of Node Models -->
+  <TreeNodesModel><Action ID="Stop"/></TreeNodesModel>
+  <!-- the end -->
+</root>)";
+  EXPECT_EQ(canonical(groot), "<root main_tree_to_execute=\"A\">\n  <!-- the tree -->\n  <BehaviorTree ID=\"A\">\n    <Stop/>\n"
+                              "  </BehaviorTree>\n  <!-- mine -->\n  <!-- the end -->\n</root>\n");
 }
 
 TEST(RoundTripTest, WriteCanonicalElementIndentsBy2SpacesALevel) {
