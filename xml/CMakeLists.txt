@@ -1,6 +1,6 @@
 # XML: read compact and explicit BehaviorTree.CPP-style files, check and build executable
 # trees, write canonical compact XML, expand behaviours. Diagnostics name file, line and path.
-add_library(swarmbt_xml behaviour_library.cpp builder.cpp element_path.cpp expand.cpp inlined_size.cpp tree_document.cpp
+add_library(swarmbt_xml behaviour_library.cpp builder.cpp element_path.cpp expand.cpp inlined_size.cpp suggestion.cpp tree_document.cpp
             tree_index.cpp
             values.cpp writer.cpp xml_errors.cpp controller.cpp
             groot_export.cpp groot_import.cpp groot_names.cpp groot_ports.cpp)

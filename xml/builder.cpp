@@ -8,6 +8,7 @@
 #include "nodes/robot_blackboard.h"
 #include "xml/element_path.h"
 #include "xml/inlined_size.h"
+#include "xml/suggestion.h"
 #include "xml/tree_index.h"
 #include "xml/values.h"
 
@@ -16,23 +17,6 @@ namespace {
 
 using tinyxml2::XMLElement;
 using nodes::ArgType;
-
-std::size_t editDistance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
 
 std::string argName(std::size_t i) { return "arg" + std::to_string(i); }
 
@@ -216,7 +200,9 @@ std::optional<nodes::Arg> Builder::resolve(const XMLElement& e, std::size_t inde
     }
     const auto entry = blackboard_.find(ref->name);
     if (!entry) {
-      error(e, attr + ": unknown blackboard entry {" + bt::quoted(ref->name) + "}");
+      std::vector<std::string_view> known;
+      for (const bt::EntrySpec& s : blackboard_.schema()) known.push_back(s.name);
+      error(e, attr + ": unknown blackboard entry {" + bt::quoted(ref->name) + "}" + didYouMean(ref->name, known));
       return std::nullopt;
     }
     const bt::EntrySpec& spec = blackboard_.spec(*entry);
@@ -385,17 +371,12 @@ bt::Node* Builder::visit(const XMLElement& e) {
   if (!withinLimits(e)) return nullptr;
   std::string message;
   if (!out_.full()) message = "unknown node <" + bt::quoted(name) + ">";  // else only counted
-  std::string best;
-  std::size_t bestDistance = 3;
-  auto consider = [&](std::string_view candidate) {
-    const std::size_t d = editDistance(name, candidate);
-    if (d < bestDistance) bestDistance = d, best = candidate;
-  };
   if (!message.empty()) {
-    for (const auto& n : nodes::manifest()) consider(n.name);
-    for (const auto& b : library_.all()) consider(b.name);
+    std::vector<std::string_view> known;
+    for (const auto& n : nodes::manifest()) known.push_back(n.name);
+    for (const auto& b : library_.all()) known.push_back(b.name);
+    message += didYouMean(name, known);
   }
-  if (!best.empty()) message += " (did you mean " + best + "?)";
   error(e, message);
   ++depth_;
   for (const XMLElement* c = e.FirstChildElement(); c && !stopped_; c = c->NextSiblingElement()) visit(*c);

@@ -10,6 +10,7 @@
 #include "bt/file_io.h"
 #include "bt/limits.h"
 #include "bt/trim.h"
+#include "xml/suggestion.h"
 #include "nodes/manifest.h"
 #include "xml/builder.h"
 #include "xml/element_path.h"
@@ -287,7 +288,10 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
     report(*top, "BTCPP_format must be 3 or 4, got \"" + bt::quoted(format) + "\"");
   if (const char* main = top->Attribute("main_tree_to_execute")) {
     doc.main_ = main;
-    if (!ids.count(doc.main_)) report(*top, "main_tree_to_execute names no tree: \"" + bt::quoted(doc.main_) + "\"");
+    if (!ids.count(doc.main_)) {
+      const std::vector<std::string_view> known(ids.begin(), ids.end());
+      report(*top, "main_tree_to_execute names no tree: \"" + bt::quoted(doc.main_) + "\"" + didYouMean(doc.main_, known));
+    }
   } else if (trees.size() == 1 && trees[0]->Attribute("ID")) {
     doc.main_ = trees[0]->Attribute("ID");
   } else {

@@ -8,6 +8,7 @@
 
 #include "bt/file_io.h"
 #include "tests/xml/xml_test_util.h"
+#include "xml/suggestion.h"
 
 namespace swarmbt {
 namespace {
@@ -155,11 +156,35 @@ TEST(DiagnosticsTest, UnknownNodeName) {
   EXPECT_EQ(bad("<mulav/>"), one("mulav", "unknown node <mulav> (did you mean Mulav?)"));
   EXPECT_EQ(bad("<Atraction arg0=\"1\"/>"), one("Atraction", "unknown node <Atraction> (did you mean Attraction?)"));
   EXPECT_EQ(bad("<Zorglub/>"), one("Zorglub", "unknown node <Zorglub>"));
+  // Two swapped letters are one edit (issue 30 item 6: "Itme" used to suggest Home).
+  EXPECT_EQ(bad("<Itme arg0=\"1\"/>"), one("Itme", "unknown node <Itme> (did you mean Item?)"));
+  EXPECT_EQ(bad("<Ssequence/>"), one("Ssequence", "unknown node <Ssequence> (did you mean Sequence?)"));
   EXPECT_EQ(bad("<Parallel><Stop/></Parallel>"), one("Parallel", "Parallel nodes are not supported (SPEC §2)"));
   // The children of an unknown node are still checked.
   EXPECT_EQ(bad("<Sequense><Movcs arg0=\"{vvote}\" arg1=\"1\"/></Sequense>"),
             (Lines{"bad.xml:2: /BehaviorTree[MainTree]/Sequense: unknown node <Sequense> (did you mean Sequence?)",
                    "bad.xml:2: /BehaviorTree[MainTree]/Sequense/Movcs: arg0 must be a scalar entry, but {vvote} is a vector"}));
+}
+
+TEST(DiagnosticsTest, MisspeltEntriesAndMainTreesGetASuggestion) {
+  EXPECT_EQ(bad("<Mulav arg0=\"{vvote}\" arg1=\"{vlfit}\" arg2=\"1\" arg3=\"{vzero}\"/>"),
+            one("Mulav", "arg1: unknown blackboard entry {vlfit} (did you mean vlift?)"));
+  EXPECT_EQ(bad("<Movcs arg0=\"{pvot}\" arg1=\"1\"/>"), one("Movcs", "arg0: unknown blackboard entry {pvot} (did you mean pvote?)"));
+  EXPECT_EQ(bad("<Movcs arg0=\"{zorglub}\" arg1=\"1\"/>"), one("Movcs", "arg0: unknown blackboard entry {zorglub}"));
+  EXPECT_EQ(readProblems("<root main_tree_to_execute=\"Mian\">\n<BehaviorTree ID=\"Main\"><Stop/></BehaviorTree>\n"
+                         "<BehaviorTree ID=\"Other\"><Stop/></BehaviorTree>\n</root>\n",
+                         "bad.xml"),
+            Lines{"bad.xml:1: main_tree_to_execute names no tree: \"Mian\" (did you mean Main?)"});
+}
+
+TEST(DiagnosticsTest, EditDistanceCountsSwapsAsOneAndIgnoresCase) {
+  EXPECT_EQ(xml::editDistance("Itme", "Item"), 1u);
+  EXPECT_EQ(xml::editDistance("Itme", "Home"), 2u);
+  EXPECT_EQ(xml::editDistance("mulav", "Mulav"), 0u);
+  EXPECT_EQ(xml::editDistance("", "abc"), 3u);
+  EXPECT_EQ(xml::editDistance("ca", "abc"), 3u);  // optimal string alignment: no edit of a swapped pair
+  EXPECT_EQ(xml::closestName("Stpo", {"Home", "Stop", "Step"}), "Stop");
+  EXPECT_EQ(xml::closestName(std::string(1000000, 'x'), {"Stop"}), "");  // measured only when near in length
 }
 
 TEST(DiagnosticsTest, WrongNumberOfArguments) {
@@ -217,9 +242,9 @@ TEST(DiagnosticsTest, NotAValueAtAll) {
 }
 
 TEST(DiagnosticsTest, AnUnknownEntry) {
-  EXPECT_EQ(bad("<Ifprob arg0=\"{snn}\" arg1=\"1\" arg2=\"0\"/>"), one("Ifprob", "arg0: unknown blackboard entry {snn}"));
+  EXPECT_EQ(bad("<Ifprob arg0=\"{snn}\" arg1=\"1\" arg2=\"0\"/>"), one("Ifprob", "arg0: unknown blackboard entry {snn} (did you mean sn?)"));
   EXPECT_EQ(bad("<Mulav arg0=\"{vvote}\" arg1=\"{Vhome}\" arg2=\"1\" arg3=\"{vprox}\"/>"),
-            one("Mulav", "arg1: unknown blackboard entry {Vhome}"));
+            one("Mulav", "arg1: unknown blackboard entry {Vhome} (did you mean vhome?)"));
 }
 
 TEST(DiagnosticsTest, AScalarEntryWhereAVectorIsNeededAndTheReverse) {

@@ -216,7 +216,7 @@ TEST(HostileTreeTest, ManyBadSiblingsGiveTheLimitOfDiagnosticsAndACount) {
   text += "\n</ReactiveSequence></BehaviorTree></root>";
   const auto problems = readProblems(text);
   ASSERT_EQ(problems.size(), 101u);
-  EXPECT_EQ(problems[0], "t.xml:2: /BehaviorTree[M]/ReactiveSequence/Nope[1]: unknown node <Nope> (did you mean Home?)");
+  EXPECT_EQ(problems[0], "t.xml:2: /BehaviorTree[M]/ReactiveSequence/Nope[1]: unknown node <Nope>");
   EXPECT_EQ(problems[100], "t.xml: 89900 more problems not shown (the first 100 are; --max-diagnostics shows more)");
 }
 
