@@ -42,10 +42,19 @@ class Normaliser {
       e.DeleteAttribute("__autoremap");          // on SubTreePlus
       e.DeleteAttribute("_autoremap");
     }
-    if (is(e, "Repeati")) e.SetName("Repeat");
-    if (is(e, "Repeat") && e.Attribute("num_cycles") && !e.Attribute("arg0")) {
-      e.SetAttribute("arg0", e.Attribute("num_cycles"));  // BehaviorTree.CPP's own port name
-      e.DeleteAttribute("num_cycles");
+    if (is(e, "Repeat") && e.Attribute("num_cycles")) {
+      // BehaviorTree.CPP's own Repeat: it ticks its child again within the same tick until n
+      // successes, where the thesis' Repeat completes its child at most once per tick.
+      report(e, "<Repeat num_cycles> is BehaviorTree.CPP's Repeat, which counts differently (it ticks its child up "
+                "to num_cycles times within one tick); for the thesis' Repeat, one child completion per tick, "
+                "write <Repeat arg0=\"N\"> or <Repeati arg0=\"N\">");
+    }
+    if (is(e, "Repeati")) {
+      e.SetName("Repeat");
+      if (e.Attribute("num_cycles") && !e.Attribute("arg0")) {  // Repeati is the thesis' node whatever its port
+        e.SetAttribute("arg0", e.Attribute("num_cycles"));
+        e.DeleteAttribute("num_cycles");
+      }
     }
     // Groot adds name="ID" to every node and may add its own bookkeeping attributes.
     if (const char* n = e.Attribute("name"); n && (std::strcmp(n, e.Name()) == 0 || grootName(e) == n))

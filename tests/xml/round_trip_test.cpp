@@ -198,10 +198,19 @@ TEST(RoundTripTest, ExplicitElementsBecomeCompact) {
   EXPECT_EQ(one(R"(<Repeati arg0="2"><Stop/></Repeati>)"), "<Repeat arg0=\"2\">\n  <Stop/>\n</Repeat>\n");
 }
 
-TEST(RoundTripTest, RepeatAcceptsBehaviorTreeCppsNumCycles) {
-  EXPECT_EQ(one(R"(<Repeat num_cycles="4"><Stop/></Repeat>)"), "<Repeat arg0=\"4\">\n  <Stop/>\n</Repeat>\n");
-  EXPECT_EQ(one(R"(<Decorator ID="Repeat" num_cycles="100"><Stop/></Decorator>)"),
+TEST(RoundTripTest, RepeatiTakesNumCyclesAndBehaviorTreeCppsRepeatIsRefused) {
+  EXPECT_EQ(one(R"(<Repeati num_cycles="4"><Stop/></Repeati>)"), "<Repeat arg0=\"4\">\n  <Stop/>\n</Repeat>\n");
+  EXPECT_EQ(one(R"(<Decorator ID="Repeati" num_cycles="100"><Stop/></Decorator>)"),
             "<Repeat arg0=\"100\">\n  <Stop/>\n</Repeat>\n");
+  // BehaviorTree.CPP's Repeat counts within one tick: refused, with the way to write each.
+  const std::string why =
+      ": <Repeat num_cycles> is BehaviorTree.CPP's Repeat, which counts differently (it ticks its child up to "
+      "num_cycles times within one tick); for the thesis' Repeat, one child completion per tick, write "
+      "<Repeat arg0=\"N\"> or <Repeati arg0=\"N\">";
+  EXPECT_EQ(test_support::readProblems(bareTree(R"(<Repeat num_cycles="4"><Stop/></Repeat>)"), "r.xml"),
+            std::vector<std::string>{"r.xml:2: /BehaviorTree[MainTree]/Repeat" + why});
+  EXPECT_EQ(test_support::readProblems(bareTree(R"(<Decorator ID="Repeat" num_cycles="4"><Stop/></Decorator>)"), "r.xml"),
+            std::vector<std::string>{"r.xml:2: /BehaviorTree[MainTree]/Repeat" + why});
 }
 
 TEST(RoundTripTest, NameLabelsAreKeptAndGrootsCopiesOfTheIdDropped) {

@@ -4,7 +4,7 @@
 <!-- the frame of SPEC §6: avoidance first -->
 <BehaviorTree ID="Controller"><ReactiveFallback><Avoidance/>
       <Sequence name="find and lift"><SubTree ID="Search" _autoremap="true"/>
-  <Repeat num_cycles="3"><Position></Position></Repeat>
+  <Repeati num_cycles="3"><Position></Position></Repeati>
         <Movcs arg1="+127" arg0=" {pvote} "/>
       </Sequence></ReactiveFallback></BehaviorTree>
   <BehaviorTree ID="Search">
