@@ -136,4 +136,88 @@ Failure checkTraceInput(std::string_view text) {
   return std::nullopt;
 }
 
+namespace {
+
+/// Reads the fuzz bytes one at a time; past their end every read is 0.
+class ByteReader {
+ public:
+  explicit ByteReader(std::string_view bytes) : bytes_(bytes) {}
+  unsigned next() { return at_ < bytes_.size() ? static_cast<unsigned char>(bytes_[at_++]) : 0u; }
+  /// A value in [lo, hi] in steps of (hi - lo) / 255.
+  double within(double lo, double hi) { return lo + (hi - lo) * next() / 255.0; }
+  bool done() const { return at_ >= bytes_.size(); }
+
+ private:
+  std::string_view bytes_;
+  std::size_t at_ = 0;
+};
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+}  // namespace
+
+std::string generatorScenario(std::string_view bytes) {
+  // Every byte is read into a variable of its own, in order: the operands of one expression
+  // could be evaluated in any order.
+  ByteReader in(bytes);
+  const double half = in.within(2.5, 20.0);  // a square arena of 5..40 m
+  const unsigned seed = in.next();
+  std::string text = "<Scenario seed=\"" + std::to_string(seed) + "\">\n  <Arena width=\"" + number(2 * half) +
+                     "\" height=\"" + number(2 * half) + "\"/>\n  <Robots count=\"4\" xmin=\"" + number(half - 1.5) +
+                     "\" xmax=\"" + number(half - 0.5) + "\" ymin=\"-1\" ymax=\"1\"/>\n  <Times explore=\"0\" control=\"1\"/>\n";
+  for (int element = 0; element < 4 && !in.done(); ++element) {
+    // Porter counts: one of 2..8, or a list of two or three of them.
+    std::string porters = std::to_string(2 + in.next() % 7);
+    for (unsigned more = in.next() % 3; more > 0; --more) porters += "," + std::to_string(2 + in.next() % 7);
+    // A region of the arena's west part, at least 0.5 m a side.
+    const double x0 = in.within(-half, half - 3);
+    const double y0 = in.within(-half, half - 0.5);
+    const double x1 = std::min(half - 2.0, x0 + in.within(0.5, 2 * half));
+    const double y1 = std::min(half, y0 + in.within(0.5, 2 * half));
+    const std::string region = " xmin=\"" + number(x0) + "\" xmax=\"" + number(std::max(x1, x0 + 0.5)) + "\" ymin=\"" +
+                               number(y0) + "\" ymax=\"" + number(std::max(y1, y0 + 0.5)) + "\"";
+    if (in.next() % 2 == 0) {
+      const unsigned columns = 1 + in.next() % 6;
+      const unsigned rows = 1 + in.next() % 6;
+      const double angle = in.within(-3.2, 3.2);
+      text += "  <LoadGrid porters=\"" + porters + "\" columns=\"" + std::to_string(columns) + "\" rows=\"" +
+              std::to_string(rows) + "\"" + region + " angle=\"" + number(angle) + "\"/>\n";
+    } else {
+      const unsigned count = 1 + in.next() % 12;
+      const bool random = in.next() % 2 != 0;
+      const double angle = in.within(-3.2, 3.2);
+      const double gap = in.within(0, 1);
+      const unsigned scatterSeed = in.next();
+      text += "  <LoadScatter porters=\"" + porters + "\" count=\"" + std::to_string(count) + "\"" + region + " angle=\"" +
+              (random ? std::string("random") : number(angle)) + "\" gap=\"" + number(gap) + "\" seed=\"" +
+              std::to_string(scatterSeed) + "\"/>\n";
+    }
+  }
+  return text + "</Scenario>\n";
+}
+
+Failure checkGeneratorInput(std::string_view bytes) {
+  const std::string text = generatorScenario(bytes);
+  if (auto f = checkScenarioInput(text)) return *f + "\n--- scenario:\n" + text;
+  bt::Diagnostics out;
+  const auto s = sim::readScenarioText(text, "generated.xml", out);
+  if (!s) return std::nullopt;
+  // Each element made the loads it asked for: a grid C x R, a scatter N.
+  std::size_t asked = 0;
+  for (std::size_t at = text.find("columns=\""); at != std::string::npos; at = text.find("columns=\"", at + 1)) {
+    const std::size_t rows = text.find("rows=\"", at);
+    asked += std::stoul(text.substr(at + 9)) * std::stoul(text.substr(rows + 6));
+  }
+  for (std::size_t at = text.find("count=\"", text.find("<Load")); at != std::string::npos; at = text.find("count=\"", at + 1))
+    asked += std::stoul(text.substr(at + 7));
+  if (s->loads.size() != asked)
+    return "a generated scenario holds " + std::to_string(s->loads.size()) + " loads, not the " + std::to_string(asked) +
+           " asked for:\n" + text;
+  return std::nullopt;
+}
+
 }  // namespace swarmbt::fuzz

@@ -25,6 +25,12 @@ Failure checkScenarioInput(std::string_view text);
 Failure checkConfigInput(std::string_view text);
 /// The trace reader (swarmbt simulate --trace files).
 Failure checkTraceInput(std::string_view text);
+/// The scenario generators (<LoadGrid>, <LoadScatter>): the bytes choose an arena, porter counts
+/// 2..8 (one or a list), counts, regions, gaps, angles and seeds; the scenario they make goes
+/// through checkScenarioInput, and one that reads holds as many loads as it asked for.
+Failure checkGeneratorInput(std::string_view bytes);
+/// The scenario text checkGeneratorInput makes of `bytes` (the corpus and the tests show it).
+std::string generatorScenario(std::string_view bytes);
 
 /// The longest a diagnostic line may be besides its file name, with the default
 /// --max-quoted-bytes (80): a property of every reader above.

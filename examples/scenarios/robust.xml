@@ -7,8 +7,8 @@
      cannot depend on one model's details. -->
 <Scenario name="robust" seed="1">
   <Times explore="10" control="120"/>
-  <Model platform_wait="1..1.5" group="atleast|exact" home_offset="0.6..1" lift_radius="0.03..0.05" heading="motion|command"
-         load_turn="0|1.5707963267948966" draw="3"/>
+  <Model platform_wait="0.5..1.5" group="atleast|exact" home_offset="0.6..1" lift_radius="0.03..0.05" heading="motion|command"
+         load_turn="0|1.5707963267948966"/>
   <Noise proximity="0.02" range="0.02" bearing="0.05" miss="0.02" force="0.05" speed="0.02" loss="0.05"/>
   <Load porters="2" x="-1.5" y="-1.5" angle="0"/>
   <Load porters="2" x="-1.5" y="0" angle="0"/>

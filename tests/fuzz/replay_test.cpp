@@ -9,6 +9,7 @@
 
 #include "bt/limits.h"
 #include "fuzz/fuzz_checks.h"
+#include "sim/scenario.h"
 
 namespace swarmbt {
 namespace {
@@ -43,6 +44,29 @@ TEST(FuzzReplayTest, Library) { EXPECT_GE(replay("library", fuzz::checkLibraryIn
 TEST(FuzzReplayTest, Scenario) { EXPECT_GE(replay("scenario", fuzz::checkScenarioInput), 5); }
 TEST(FuzzReplayTest, Config) { EXPECT_GE(replay("config", fuzz::checkConfigInput), 2); }
 TEST(FuzzReplayTest, Trace) { EXPECT_GE(replay("trace", fuzz::checkTraceInput), 2); }
+TEST(FuzzReplayTest, Generator) { EXPECT_GE(replay("generator", fuzz::checkGeneratorInput), 7); }
+
+TEST(FuzzReplayTest, TheGeneratorTargetMakesScenariosOfEveryPorterCount) {
+  // Bytes to a scenario: an arena, then up to four grids or scatters.
+  const std::string text = fuzz::generatorScenario(std::string("\x00\x07\x06\x00\x00\x00\x40\x40\x00\x02\x02\x80", 12));
+  EXPECT_EQ(text,
+            "<Scenario seed=\"7\">\n  <Arena width=\"5\" height=\"5\"/>\n"
+            "  <Robots count=\"4\" xmin=\"1\" xmax=\"2\" ymin=\"-1\" ymax=\"1\"/>\n"
+            "  <Times explore=\"0\" control=\"1\"/>\n"
+            "  <LoadGrid porters=\"8\" columns=\"3\" rows=\"3\" xmin=\"-2.5\" xmax=\"-0.8706\" ymin=\"-2.5\" ymax=\"-0.8706\" angle=\"0.01255\"/>\n"
+            "</Scenario>\n");
+  // A 40 m arena and a scatter of 4 loads of each porter count over most of it: each reads.
+  for (int porters = 2; porters <= 8; ++porters) {
+    const std::string bytes = std::string("\xff\x01", 2) + static_cast<char>(porters - 2) +
+                              std::string("\x00\x00\x00\xff\xff\x01\x03\x80\x00\x10", 10);
+    EXPECT_FALSE(fuzz::checkGeneratorInput(bytes)) << porters;
+    bt::Diagnostics out;
+    const auto s = sim::readScenarioText(fuzz::generatorScenario(bytes), "g.xml", out);
+    ASSERT_TRUE(s) << porters << ": " << bt::formatAll(out) << fuzz::generatorScenario(bytes);
+    ASSERT_EQ(s->loads.size(), 4u) << porters;
+    EXPECT_EQ(s->loads[0].porters, porters);
+  }
+}
 
 TEST(FuzzReplayTest, GoodAndBadTreesKeepTheProperties) {
   EXPECT_FALSE(fuzz::checkTreeInput("<BehaviorTree><AlwaysSuccess/></BehaviorTree>"));
