@@ -47,6 +47,12 @@ namespace {
 struct Origins {
   int root = 0, arena = 0, nest = 0, robots = 0, times = 0, agreement = 0, failures = 0;
   std::vector<int> markers, loads;
+  // The elements (by tag) and the loads that had a reading problem: their values are not the
+  // file's, so the checks leave what depends on them alone (it is reported already).
+  std::set<std::string> unread;
+  std::vector<bool> loadUnread;
+  bool isUnread(const char* tag) const { return unread.count(tag) > 0; }
+  bool loadIsUnread(std::size_t i) const { return i < loadUnread.size() && loadUnread[i]; }
   std::vector<std::string> loadPaths;  // per load: the element that made it, if not <Load>[i]
   std::vector<std::string> loadNotes;  // per load: "load 17 (row 2, column 3): " for a generated one
 };
@@ -57,8 +63,7 @@ constexpr std::size_t kMaxLoads = 4096;
 
 class Checker {
  public:
-  Checker(bt::Diagnostics& out, const std::string& file) : out_(out), file_(file) {}
-  ~Checker() { out_.finish(file_); }
+  Checker(bt::DiagnosticCap& out, const std::string& file) : out_(out), file_(file) {}
   void error(int line, std::string path, std::string message) {
     out_.add({file_, line, std::move(path), std::move(message)});
     ok_ = false;
@@ -73,34 +78,39 @@ class Checker {
   }
 
  private:
-  bt::DiagnosticCap out_;
+  bt::DiagnosticCap& out_;
   const std::string& file_;
   bool ok_ = true;
 };
 
 std::string indexed(const char* name, std::size_t i) { return "/Scenario/" + std::string(name) + "[" + std::to_string(i + 1) + "]"; }
 
-bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, const Origins& at) {
+bool check(const Scenario& s, bt::DiagnosticCap& out, const std::string& file, const Origins& at) {
   Checker c(out, file);
   auto lineOf = [](const std::vector<int>& lines, std::size_t i) { return i < lines.size() ? lines[i] : 0; };
-  if (!(s.arena_width_m >= 1.0 && s.arena_width_m <= 100.0) || !(s.arena_height_m >= 1.0 && s.arena_height_m <= 100.0))
+  // With the arena unread, nothing can be said about what must lie inside it.
+  const bool arenaKnown = !at.isUnread("Arena");
+  if (arenaKnown && !(s.arena_width_m >= 1.0 && s.arena_width_m <= 100.0) || !(s.arena_height_m >= 1.0 && s.arena_height_m <= 100.0))
     c.error(at.arena, "/Scenario/Arena", "width and height must be between 1 and 100 m, got " +
                                                formatShortest(s.arena_width_m) + " x " + formatShortest(s.arena_height_m));
   const Region a = s.arena();
-  if (s.nest_markers.empty()) c.error(at.nest, "/Scenario/Nest", "a scenario needs at least one nest marker");
-  for (std::size_t i = 0; i < s.nest_markers.size(); ++i) {
+  const bool nestKnown = arenaKnown && !at.isUnread("Nest");
+  if (nestKnown && s.nest_markers.empty()) c.error(at.nest, "/Scenario/Nest", "a scenario needs at least one nest marker");
+  for (std::size_t i = 0; nestKnown && i < s.nest_markers.size(); ++i) {
     const bt::Vec2 m = s.nest_markers[i];
     if (!(m.x >= a.xmin_m && m.x <= a.xmax_m && m.y >= a.ymin_m && m.y <= a.ymax_m))
       c.error(lineOf(at.markers, i), "/Scenario/Nest/Marker[" + std::to_string(i + 1) + "]",
               "marker (" + formatShortest(m.x) + ", " + formatShortest(m.y) + ") is outside the arena");
   }
-  if (!(s.nest_radius_m > 0.0)) c.error(at.nest, "/Scenario/Nest", "radius must be positive, got " + formatShortest(s.nest_radius_m));
+  if (nestKnown && !(s.nest_radius_m > 0.0)) c.error(at.nest, "/Scenario/Nest", "radius must be positive, got " + formatShortest(s.nest_radius_m));
 
-  if (s.robots < 1 || s.robots > kMaxRobots)
+  const bool robotsKnown = arenaKnown && !at.isUnread("Robots");
+  if (robotsKnown && (s.robots < 1 || s.robots > kMaxRobots))
     c.error(at.robots, "/Scenario/Robots", "count must be 1.." + std::to_string(kMaxRobots) + ", got " + std::to_string(s.robots));
   const Region& r = s.start;
   const double margin = kRobotRadius_m;
-  if (!(r.xmin_m <= r.xmax_m && r.ymin_m <= r.ymax_m))
+  if (!robotsKnown) {
+  } else if (!(r.xmin_m <= r.xmax_m && r.ymin_m <= r.ymax_m))
     c.error(at.robots, "/Scenario/Robots", "the start region needs xmin <= xmax and ymin <= ymax");
   else if (!(r.xmin_m >= a.xmin_m + margin && r.xmax_m <= a.xmax_m - margin && r.ymin_m >= a.ymin_m + margin &&
              r.ymax_m <= a.ymax_m - margin))
@@ -111,14 +121,16 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
                 formatShortest(kAreaPerRobot_m2) + " m2 per robot)");
 
   const std::string most = std::to_string(static_cast<long long>(bt::kMaxPhaseSeconds));
-  if (!(s.t_explore_s >= 0.0 && s.t_explore_s <= bt::kMaxPhaseSeconds))
+  const bool timesKnown = !at.isUnread("Times");
+  if (timesKnown && !(s.t_explore_s >= 0.0 && s.t_explore_s <= bt::kMaxPhaseSeconds))
     c.error(at.times, "/Scenario/Times", "explore must be between 0 and " + most + " s, got " + formatShortest(s.t_explore_s));
-  if (!(s.t_sim_s >= kControlPeriod_s && s.t_sim_s <= bt::kMaxPhaseSeconds))
+  if (timesKnown && !(s.t_sim_s >= kControlPeriod_s && s.t_sim_s <= bt::kMaxPhaseSeconds))
     c.error(at.times, "/Scenario/Times", "control must be between 0.1 and " + most + " s, got " + formatShortest(s.t_sim_s));
 
-  if (const auto problem = failuresProblem(s)) c.error(at.failures, "/Scenario/Failures", *problem);
+  if (timesKnown && robotsKnown && !at.isUnread("Failures"))
+    if (const auto problem = failuresProblem(s)) c.error(at.failures, "/Scenario/Failures", *problem);
 
-  if (s.loads.empty()) c.error(at.root, "/Scenario", "a scenario needs at least one <Load>");
+  if (s.loads.empty() && at.unread.empty()) c.error(at.root, "/Scenario", "a scenario needs at least one <Load>");
   if (s.loads.size() > kMaxLoads)
     c.error(at.root, "/Scenario",
             "a scenario may have at most " + std::to_string(kMaxLoads) + " loads, got " + std::to_string(s.loads.size()));
@@ -129,6 +141,11 @@ bool check(const Scenario& s, bt::Diagnostics& out, const std::string& file, con
     const int line = lineOf(at.loads, i);
     const std::string path = i < at.loadPaths.size() && !at.loadPaths[i].empty() ? at.loadPaths[i] : indexed("Load", i);
     const std::string note = i < at.loadNotes.size() ? at.loadNotes[i] : "";
+    if (!arenaKnown || at.loadIsUnread(i)) {  // its pose or porters are not the file's
+      outlines.emplace_back();
+      radii.push_back(0.0);
+      continue;
+    }
     if (l.porters < kMinPorters || l.porters > kMaxPorters) {
       c.error(line, path,
               note + "porters must be " + std::to_string(kMinPorters) + " to " + std::to_string(kMaxPorters) +
@@ -165,6 +182,7 @@ class Reader {
  public:
   Reader(bt::Diagnostics& out, const std::string& file) : out_(out), file_(file) {}
   ~Reader() { out_.finish(file_); }
+  bt::DiagnosticCap& cap() { return out_; }
 
   void error(const tinyxml2::XMLNode* e, const std::string& path, std::string message) {
     out_.add({file_, e ? e->GetLineNum() : 0, path, std::move(message)});
@@ -424,7 +442,10 @@ void readLoadScatter(Reader& rd, const tinyxml2::XMLElement* e, const std::strin
 }  // namespace
 
 bool checkScenario(const Scenario& scenario, bt::Diagnostics& out, const std::string& file) {
-  return check(scenario, out, file, Origins{});
+  bt::DiagnosticCap cap(out);
+  const bool ok = check(scenario, cap, file, Origins{});
+  cap.finish(file);
+  return ok;
 }
 
 std::optional<Scenario> readScenarioText(std::string_view text, const std::string& file, bt::Diagnostics& out) {
@@ -476,6 +497,8 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
       rd.error(e, path, "<" + bt::quoted(tag) + "> may appear only once");
       continue;
     }
+    const int errorsBefore = rd.errors();
+    const std::size_t loadsBefore = s.loads.size();
     if (tag == "Arena") {
       at.arena = e->GetLineNum();
       rd.onlyAttributes(e, path, {"width", "height"});
@@ -563,10 +586,17 @@ std::optional<Scenario> readScenarioText(std::string_view text, const std::strin
                    "<Load>, "
                    "<LoadGrid> or <LoadScatter>)");
     }
+    // An element with a reading problem: the checks below leave what depends on it alone.
+    if (rd.errors() > errorsBefore) {
+      at.unread.insert(tag);
+      at.loadUnread.resize(loadsBefore, false);
+      at.loadUnread.resize(s.loads.size(), true);
+    }
   }
   if (!explicitMarkers) s.nest_markers = defaultNestMarkers(s.arena_width_m, s.arena_height_m);
-  if (!rd.ok()) return std::nullopt;
-  if (!check(s, out, file, at)) return std::nullopt;
+  // Every problem at once: the checks run after reading problems too, on what was read.
+  const bool checked = rd.cap().full() || check(s, rd.cap(), file, at);
+  if (!rd.ok() || !checked) return std::nullopt;
   return s;
 }
 

@@ -162,6 +162,29 @@ TEST(Scenario, ErrorsNameFileLineAndElement) {
             "<Times>, <Agreement>, <Physics>, <Model>, <Noise>, <Failures>, <Task>, <Load>, <LoadGrid> or <LoadScatter>)\n");
 }
 
+TEST(Scenario, ReadingAndCheckingProblemsComeAtOnce) {
+  // Once two passes (issue 30 item 7): the reading problems, then, with those fixed, the
+  // checks'. A check leaves alone what depends on an element that did not read: Load[1]'s x
+  // and the times are not the file's, so no overlap of Load[1] and no time range is reported.
+  bt::Diagnostics d;
+  EXPECT_FALSE(readScenarioText("<Scenario>\n<Times explore=\"x\"/>\n"
+                                "<Robots count=\"40\" xmin=\"0\" xmax=\"0.5\" ymin=\"0\" ymax=\"0.5\"/>\n"
+                                "<Load porters=\"2\" x=\"zero\" y=\"0\"/>\n<Load porters=\"2\" x=\"0\" y=\"0\"/>\n"
+                                "<Load porters=\"2\" x=\"0.1\" y=\"0\"/>\n</Scenario>\n",
+                                "p.xml", d));
+  EXPECT_EQ(bt::formatAll(d),
+            "p.xml:2: /Scenario/Times: explore must be a number, got \"x\"\n"
+            "p.xml:4: /Scenario/Load[1]: x must be a number, got \"zero\"\n"
+            "p.xml:3: /Scenario/Robots: the start region is too small for 40 robots (it needs 0.15 m2 per robot)\n"
+            "p.xml:6: /Scenario/Load[3]: the load overlaps load 2\n");
+  // An arena that did not read leaves every check of what lies inside it alone.
+  d.clear();
+  EXPECT_FALSE(readScenarioText("<Scenario>\n<Arena width=\"wide\" height=\"20\"/>\n"
+                                "<Load porters=\"2\" x=\"8\" y=\"0\"/>\n</Scenario>\n",
+                                "a.xml", d));
+  EXPECT_EQ(bt::formatAll(d), "a.xml:2: /Scenario/Arena: width must be a number, got \"wide\"\n");
+}
+
 TEST(Scenario, TextAndChildrenWhereNoneAreDefinedAreErrors) {
   bt::Diagnostics d;
   EXPECT_FALSE(readScenarioText("<Scenario>\n"
