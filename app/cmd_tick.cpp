@@ -55,7 +55,7 @@ std::optional<Setting> parseSetting(const std::string& text, const bt::Blackboar
     s.scalar = *v;
   } else {
     const auto* v = std::get_if<xml::PolarLiteral>(&*value);
-    if (!v) return fail(name + " is a vector: give [r;theta] with theta in radians");
+    if (!v) return fail(name + " is a vector: give [r,theta] with theta in radians");
     s.vector = v->cartesian();
   }
   return s;
@@ -110,12 +110,13 @@ const bool kRegistered = registerCommand(
        sub.add_option("--seed", o->seed, "Seed of the tree's random generator (default 1)")->check(unsignedInteger());
        sub.add_option("--set", o->sets,
                       "NAME=VALUE: a read-only entry held at VALUE before every tick, or the start value of "
-                      "sscr/vscr; VALUE is a number or [r;theta]. Repeat the flag for several entries.")
+                      "sscr/vscr; VALUE is a number or [r,theta], the form tick prints (quote it for the shell: --set 'vprox=[0.5,0]'). "
+                      "Repeat the flag for several entries.")
            ->expected(1)
            ->allow_extra_args(false)
            ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
        addLibraryOption(sub, o->libraries);
-       sub.footer("Entries not set hold what a robot sensing nothing reads: vprox=[0;0], vattr=vrecr=vhome=vlift=[1;0], "
+       sub.footer("Entries not set hold what a robot sensing nothing reads: vprox=[0,0], vattr=vrecr=vhome=vlift=[1,0], "
                   "sn=sr=sp=sg=0. pvote and vvote are reset to 0 before every tick. Vectors print as [r, theta], "
                   "theta in radians in [-pi, pi).");
        return [o] { return runTick(*o); };

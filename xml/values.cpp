@@ -40,8 +40,9 @@ std::optional<ArgText> parseArgText(std::string_view text, std::string* error) {
   if (s.front() == '[') {
     if (s.back() != ']') return fail("a '[' without its ']'");
     const std::string_view inner = s.substr(1, s.size() - 2);
-    const auto semi = inner.find(';');
-    if (semi == std::string_view::npos) return fail("a vector that is not [r;theta]");
+    // [r,theta] as tick prints it (JSON), or [r;theta].
+    const auto semi = inner.find_first_of(",;");
+    if (semi == std::string_view::npos) return fail("a vector that is not [r,theta]");
     const auto r = parseNumber(inner.substr(0, semi));
     const auto theta = parseNumber(inner.substr(semi + 1));
     if (!r || !theta) return fail("a vector whose parts are not both numbers");
@@ -49,7 +50,7 @@ std::optional<ArgText> parseArgText(std::string_view text, std::string* error) {
     return ArgText{PolarLiteral{*r, *theta}};
   }
   if (const auto v = parseNumber(s)) return ArgText{*v};
-  return fail("not a number, [r;theta] vector or {entry}");
+  return fail("not a number, [r,theta] vector or {entry}");
 }
 
 bool isIntegerText(std::string_view text) { return bt::isIntegerText(text); }

@@ -456,14 +456,24 @@ TEST_F(CliTest, TickIsDeterministicForASeed) {
   }
 }
 
+// Issue 30 item 3: a vector goes in as tick prints it, [r,theta]; [r;theta] is read too.
+TEST_F(CliTest, TickReadsVectorsInTheFormItPrints) {
+  write("t.xml", "<BehaviorTree><Mulav arg0=\"{vvote}\" arg1=\"{vzero}\" arg2=\"1\" arg3=\"{vprox}\"/></BehaviorTree>");
+  const Result comma = run({"tick", "t.xml", "--set", "vprox=[0.5,1.5]"});
+  EXPECT_EQ(comma.status, 0) << comma.err;
+  EXPECT_EQ(comma.out, "{\"tick\":1,\"status\":\"SUCCESS\",\"pvote\":0,\"vvote\":[0.5,1.5],\"sscr\":0,\"vscr\":[0,0]}\n");
+  const Result semicolon = run({"tick", "t.xml", "--set", "vprox=[0.5;1.5]"});
+  EXPECT_EQ(semicolon.out, comma.out);
+}
+
 TEST_F(CliTest, TickRefusesBadSettings) {
   write("t.xml", kExploration);
   const std::vector<std::pair<std::string, std::string>> cases{
       {"foo=1", "swarmbt tick: --set foo=1: unknown blackboard entry foo"},
-      {"vprox=3", "swarmbt tick: --set vprox=3: vprox is a vector: give [r;theta] with theta in radians"},
-      {"vprox={vhome}", "swarmbt tick: --set vprox={vhome}: vprox is a vector: give [r;theta] with theta in radians"},
+      {"vprox=3", "swarmbt tick: --set vprox=3: vprox is a vector: give [r,theta] with theta in radians"},
+      {"vprox={vhome}", "swarmbt tick: --set vprox={vhome}: vprox is a vector: give [r,theta] with theta in radians"},
       {"sn=[1;0]", "swarmbt tick: --set sn=[1;0]: sn is a scalar: give a number"},
-      {"sn=abc", "swarmbt tick: --set sn=abc: the value is not a number, [r;theta] vector or {entry}"},
+      {"sn=abc", "swarmbt tick: --set sn=abc: the value is not a number, [r,theta] vector or {entry}"},
       {"sn=", "swarmbt tick: --set sn=: the value is an empty value"},
       {"vprox=[-1;0]", "swarmbt tick: --set vprox=[-1;0]: the value is a vector with a negative length"},
       {"pvote=1", "swarmbt tick: --set pvote=1: pvote is reset before every tick and cannot be set"},

@@ -81,15 +81,15 @@ TEST(ValuesTest, SaysWhyATextIsNoValue) {
   EXPECT_EQ(whyNot("{v prox}"), "a blackboard name that is not a plain identifier");
   EXPECT_EQ(whyNot("{v-x}"), "a blackboard name that is not a plain identifier");
   EXPECT_EQ(whyNot("[1;2"), "a '[' without its ']'");
-  EXPECT_EQ(whyNot("[1,2]"), "a vector that is not [r;theta]");
-  EXPECT_EQ(whyNot("[]"), "a vector that is not [r;theta]");
+  EXPECT_EQ(whyNot("[12]"), "a vector that is not [r,theta]");
+  EXPECT_EQ(whyNot("[]"), "a vector that is not [r,theta]");
   EXPECT_EQ(whyNot("[a;2]"), "a vector whose parts are not both numbers");
   EXPECT_EQ(whyNot("[1;]"), "a vector whose parts are not both numbers");
   EXPECT_EQ(whyNot("[1;2;3]"), "a vector whose parts are not both numbers");
   EXPECT_EQ(whyNot("[-1;0]"), "a vector with a negative length");
   for (const char* text : {"abc", "inf", "-inf", "nan", "NaN", "0x10", "1.5.2", "1e999", "--5", "5-", "1e", "$arg0",
                            "5 6", "e5", "+"})
-    EXPECT_EQ(whyNot(text), "not a number, [r;theta] vector or {entry}") << text;
+    EXPECT_EQ(whyNot(text), "not a number, [r,theta] vector or {entry}") << text;
 }
 
 TEST(ValuesTest, AcceptsANullReasonPointer) {
