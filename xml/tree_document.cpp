@@ -189,6 +189,32 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
   return readTreeText(text, file, library, out, {});
 }
 
+namespace {
+
+/// The main tree of a file without main_tree_to_execute (Groot 2 drops it when it saves several
+/// trees): the one tree that no SubTree of the file names, if exactly one is.
+std::optional<std::string> unusedTree(const std::vector<XMLElement*>& trees) {
+  std::set<std::string> used;
+  std::vector<const XMLElement*> stack(trees.begin(), trees.end());
+  while (!stack.empty()) {
+    const XMLElement* e = stack.back();
+    stack.pop_back();
+    if ((std::strcmp(e->Name(), "SubTree") == 0 || std::strcmp(e->Name(), "SubTreePlus") == 0) && e->Attribute("ID"))
+      used.insert(e->Attribute("ID"));
+    for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) stack.push_back(c);
+  }
+  std::optional<std::string> found;
+  for (const XMLElement* t : trees) {
+    const char* id = t->Attribute("ID");
+    if (!id || used.count(id)) continue;
+    if (found) return std::nullopt;  // two candidates
+    found = id;
+  }
+  return found;
+}
+
+}  // namespace
+
 std::optional<TreeDocument> readTreeText(std::string_view text, const std::string& file,
                                          const BehaviourLibrary& library, bt::Diagnostics& out,
                                          const std::function<void(TreeDocument&)>& beforeChecking) {
@@ -303,8 +329,13 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
     }
   } else if (trees.size() == 1 && trees[0]->Attribute("ID")) {
     doc.main_ = trees[0]->Attribute("ID");
+  } else if (const std::optional<std::string> main = unusedTree(trees)) {
+    doc.main_ = *main;
+  } else if (ids.count("MainTree")) {
+    doc.main_ = "MainTree";
   } else {
-    report(*top, "several trees and no main_tree_to_execute: say which tree runs");
+    report(*top, "several trees, no main_tree_to_execute, no MainTree and not exactly one tree that no other uses: "
+                 "say which tree runs");
   }
 
   Normaliser normaliser(file, library, cap);

@@ -456,6 +456,22 @@ TEST_F(CliTest, TickIsDeterministicForASeed) {
   }
 }
 
+// Issue 30 item 1: a Groot 2 save of several trees has no main_tree_to_execute; compact finds
+// the tree that no other uses and writes it out.
+TEST_F(CliTest, CompactOfAGroot2SaveWithoutMainTreeFindsTheTopTree) {
+  write("saved.xml", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root BTCPP_format=\"4\">\n"
+                     "  <BehaviorTree ID=\"Search\">\n    <Action ID=\"Stop\"/>\n  </BehaviorTree>\n"
+                     "  <BehaviorTree ID=\"Top\">\n    <Sequence>\n      <SubTree ID=\"Search\" _autoremap=\"true\"/>\n"
+                     "    </Sequence>\n  </BehaviorTree>\n"
+                     "  <TreeNodesModel>\n    <Action ID=\"Stop\"/>\n  </TreeNodesModel>\n</root>\n");
+  const Result r = run({"compact", "saved.xml"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<root BTCPP_format=\"4\" main_tree_to_execute=\"Top\">\n"
+                   "  <BehaviorTree ID=\"Search\">\n    <Stop/>\n  </BehaviorTree>\n"
+                   "  <BehaviorTree ID=\"Top\">\n    <Sequence>\n      <SubTree ID=\"Search\"/>\n    </Sequence>\n"
+                   "  </BehaviorTree>\n</root>\n");
+}
+
 // Issue 30 item 3: a vector goes in as tick prints it, [r,theta]; [r;theta] is read too.
 TEST_F(CliTest, TickReadsVectorsInTheFormItPrints) {
   write("t.xml", "<BehaviorTree><Mulav arg0=\"{vvote}\" arg1=\"{vzero}\" arg2=\"1\" arg3=\"{vprox}\"/></BehaviorTree>");

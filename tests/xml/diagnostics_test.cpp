@@ -96,7 +96,24 @@ TEST(DiagnosticsTest, NoMainTree) {
   EXPECT_EQ(readProblems("<root>\n  <BehaviorTree ID=\"A\"><AlwaysSuccess/></BehaviorTree>\n  <BehaviorTree "
                          "ID=\"B\"><AlwaysSuccess/></BehaviorTree>\n</root>\n",
                          "bad.xml"),
-            Lines{"bad.xml:1: several trees and no main_tree_to_execute: say which tree runs"});
+            Lines{"bad.xml:1: several trees, no main_tree_to_execute, no MainTree and not exactly one tree that no "
+                  "other uses: say which tree runs"});
+}
+
+TEST(DiagnosticsTest, WithoutMainTreeToExecuteTheTreeNoOtherUsesRuns) {
+  // Groot 2 saves a file of several trees without main_tree_to_execute (issue 30 item 1).
+  const std::string groot2 = "<root BTCPP_format=\"4\">\n  <BehaviorTree ID=\"Search\"><Stop/></BehaviorTree>\n"
+                             "  <BehaviorTree ID=\"Top\"><Sequence><SubTree ID=\"Search\"/><SubTree ID=\"Other\"/></Sequence></BehaviorTree>\n"
+                             "  <BehaviorTree ID=\"Other\"><Stop/></BehaviorTree>\n</root>\n";
+  auto doc = test_support::readGood(groot2);
+  ASSERT_TRUE(doc);
+  EXPECT_EQ(doc->mainTreeId(), "Top");
+  // Two unused trees: MainTree if there is one.
+  const std::string two = "<root>\n  <BehaviorTree ID=\"A\"><Stop/></BehaviorTree>\n"
+                          "  <BehaviorTree ID=\"MainTree\"><Stop/></BehaviorTree>\n</root>\n";
+  doc = test_support::readGood(two);
+  ASSERT_TRUE(doc);
+  EXPECT_EQ(doc->mainTreeId(), "MainTree");
 }
 
 TEST(DiagnosticsTest, UnknownMainTreeToExecute) {
