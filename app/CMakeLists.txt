@@ -1,6 +1,6 @@
 # The `swarmbt` command-line program. Each subcommand is one app/cmd_*.cpp that registers itself.
 file(GLOB SWARMBT_COMMANDS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(swarmbt main.cpp common.cpp limit_options.cpp mpi_launch.cpp number_options.cpp robustness_table.cpp
+add_executable(swarmbt main.cpp common.cpp limit_options.cpp mpi_launch.cpp number_options.cpp robustness_table.cpp run_progress.cpp
                robustness_values.cpp simulator_fitness.cpp ${SWARMBT_COMMANDS})
 # The MPI evaluation farm (docs/cluster.md), when an MPI is found; everything else works without.
 if(SWARMBT_MPI)

@@ -14,6 +14,7 @@
 #include "app/command.h"
 #include "app/number_options.h"
 #include "app/common.h"
+#include "app/run_progress.h"
 #include "app/evaluation_bytes.h"
 #include "app/mpi_farm.h"
 #include "bt/json.h"
@@ -203,10 +204,16 @@ int runSimulate(const SimulateOptions& o, MpiSession* mpi) {
 
   std::vector<sim::Evaluation> runs;
   std::optional<sim::JsonLinesTrace> trace;
-  if (!o.trace.empty() || !o.replay.empty()) {
+  // One long run shows its progress through simulated time (a sink that changes nothing).
+  const double robotSteps = static_cast<double>(scenario.robots) * (scenario.exploreSteps() + scenario.controlSteps());
+  const bool oneLongRun = seeds.size() == 1 && robotSteps >= kLongRunRobotSteps && !mpi;
+  if (!o.trace.empty() || !o.replay.empty() || oneLongRun) {
     // The first run is traced; the others run as usual (the trace does not change a run).
-    trace.emplace(o.trace_every);
-    runs.push_back(sim::evaluate(scenario, explore, controller, seeds[0], &*trace));
+    if (!o.trace.empty() || !o.replay.empty()) trace.emplace(o.trace_every);
+    sim::TraceSink* sink = trace ? &*trace : nullptr;
+    std::optional<RunProgress> shown;
+    if (oneLongRun) sink = &shown.emplace("simulate", scenario.t_explore_s + scenario.t_sim_s, sink);
+    runs.push_back(sim::evaluate(scenario, explore, controller, seeds[0], sink));
     progress(1, seeds.size());
     try {
       const auto rest = runMany(*setup, std::span(seeds).subspan(1), o.threads,

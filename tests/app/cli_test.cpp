@@ -472,6 +472,30 @@ TEST_F(CliTest, CompactOfAGroot2SaveWithoutMainTreeFindsTheTopTree) {
                    "  </BehaviorTree>\n</root>\n");
 }
 
+// Issue 30 item 11: one long run shows its progress through simulated time, and the run is the
+// same as without it (the progress is a sink that sees every step and changes nothing).
+TEST_F(CliTest, OneLongRunShowsItsProgressThroughSimulatedTime) {
+  write("t.xml", kExploration);
+  write("many.xml", "<Scenario>\n<Arena width=\"12\" height=\"12\"/>\n"
+                    "<Robots count=\"200\" xmin=\"0\" xmax=\"5.5\" ymin=\"-5.5\" ymax=\"5.5\"/>\n"
+                    "<Times explore=\"0\" control=\"35\"/>\n<Load porters=\"2\" x=\"-4\" y=\"0\"/>\n</Scenario>\n");
+  // 200 robots x 350 steps = 70,000 robot-steps: too short to show anything.
+  const Result shortRun = run({"simulate", "t.xml", "--scenario", "many.xml", "--json"});
+  EXPECT_EQ(shortRun.status, 0) << shortRun.err;
+  EXPECT_EQ(shortRun.err, "");
+  write("more.xml", "<Scenario>\n<Arena width=\"12\" height=\"12\"/>\n"
+                    "<Robots count=\"400\" xmin=\"0\" xmax=\"5.5\" ymin=\"-5.5\" ymax=\"5.5\"/>\n"
+                    "<Times explore=\"5\" control=\"50\"/>\n<Load porters=\"2\" x=\"-4\" y=\"0\"/>\n</Scenario>\n");
+  const Result shown = run({"simulate", "t.xml", "--scenario", "more.xml", "--json"});  // 400 x 550 = 220,000
+  EXPECT_EQ(shown.status, 0) << shown.err;
+  EXPECT_EQ(shown.err, "simulate: 10/55 s simulated\nsimulate: 20/55 s simulated\nsimulate: 30/55 s simulated\n"
+                       "simulate: 40/55 s simulated\nsimulate: 50/55 s simulated\nsimulate: 55/55 s simulated\n");
+  const Result traced = run({"simulate", "t.xml", "--scenario", "more.xml", "--json", "--trace", "more.trace"});
+  EXPECT_EQ(traced.out, shown.out);  // the same run, with the trace written too
+  EXPECT_EQ(traced.err, shown.err);
+  EXPECT_TRUE(fs::exists(work() / "more.trace"));
+}
+
 // Issue 30 item 3: a vector goes in as tick prints it, [r,theta]; [r;theta] is read too.
 TEST_F(CliTest, TickReadsVectorsInTheFormItPrints) {
   write("t.xml", "<BehaviorTree><Mulav arg0=\"{vvote}\" arg1=\"{vzero}\" arg2=\"1\" arg3=\"{vprox}\"/></BehaviorTree>");
