@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <regex>
@@ -36,6 +37,18 @@ struct Result {
   int status;
   std::string err;
 };
+
+/// `swarmbt ARGS` (stdout discarded unless `out` is given).
+Result swarmbt(const std::string& args, const fs::path& out = "/dev/null") {
+  // A file of its own per call: ctest runs the tests of this program in parallel.
+  static int calls = 0;
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path err = fs::path(::testing::TempDir()) /
+                       ("swarmbt_cmd_" + test + "_" + std::to_string(++calls) + "_stderr.txt");
+  const std::string command = kExe + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int raw = std::system(command.c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, readFile(err)};
+}
 
 Result evolve(const std::string& args) {
   // A file of its own per call: ctest runs the tests of this program in parallel.
@@ -224,6 +237,109 @@ TEST(EvolveCommandTest, ErrorsAreOneLineWithExitStatusOne) {
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(r.err, deep.string() + ": the seed tree has depth 2 (without the frame), more than the maximum depth 1\n");
   EXPECT_NE(evolve("--generations 3").status, 0);  // --out is required (CLI11)
+}
+
+/// The mean of the "fitness" figure of `simulate --json` output's runs.
+double simulatedFitness(const std::string& json) {
+  const std::string key = "\"mean\":{\"fitness\":";
+  const auto at = json.find(key);
+  return at == std::string::npos ? std::nan("") : std::stod(json.substr(at + key.size()));
+}
+
+TEST(EvolveCommandTest, ExtractTakesOutAnIndividualThatSimulatesAsItsFitnessSays) {
+  const fs::path dir = freshDir("cli_extract");
+  const Result r = evolve("--config " + kData + "/tiny.xml --seed-tree " + std::string(SWARMBT_SOURCE_DIR) +
+                          "/examples/gp/seed.xml --out " + dir.string() + " --generations 1 --threads 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const fs::path population = dir / "population/gen-0000.xml";
+  const std::string text = readFile(population);
+  const std::smatch seeds = [&] {
+    std::smatch m;
+    std::regex_search(text, m, std::regex("seeds=\"([0-9]+) ([0-9]+)\""));
+    return m;
+  }();
+  ASSERT_EQ(seeds.size(), 3u) << text;
+  // Every individual, framed, gives on the generation's two seeds the mean fitness written beside it.
+  int differentFromMinusOne = 0;
+  for (int index = 0; index < 8; ++index) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(text, m, std::regex("index=\"" + std::to_string(index) +
+                                                      "\" origin=\"[a-z]+\" fitness=\"([-0-9.]+)\"")));
+    const double written = std::stod(m[1]);
+    differentFromMinusOne += written != -1.0;
+    const fs::path controller = dir / ("individual-" + std::to_string(index) + ".xml");
+    const Result x = swarmbt("extract " + population.string() + " --index " + std::to_string(index) + " -o " +
+                             controller.string());
+    ASSERT_EQ(x.status, 0) << x.err;
+    EXPECT_EQ(readFile(controller).rfind("<!-- swarmbt extract: individual " + std::to_string(index) +
+                                             " of generation 0 (" + population.string() + "), origin ",
+                                         0),
+              0u)
+        << readFile(controller);
+    double sum = 0.0;
+    for (int s = 1; s <= 2; ++s) {
+      const fs::path json = dir / "simulate.json";
+      ASSERT_EQ(swarmbt("simulate " + controller.string() + " --scenario " + (dir / "scenario.xml").string() +
+                            " --seed " + seeds[s].str() + " --runs 1 --json",
+                        json)
+                    .status,
+                0);
+      sum += simulatedFitness(readFile(json));
+    }
+    EXPECT_NEAR(sum / 2, written, 5e-7) << "individual " << index;
+  }
+  EXPECT_GT(differentFromMinusOne, 0);  // the comparison has something to compare
+  // The seed itself (index 0) comes out as the seed tree was, frame and all.
+  bt::Diagnostics problems;
+  const auto seed = xml::readTreeFile(std::string(SWARMBT_SOURCE_DIR) + "/examples/gp/seed.xml",
+                                      test_support::library(), problems);
+  const auto first = xml::readTreeFile((dir / "individual-0.xml").string(), test_support::library(), problems);
+  ASSERT_TRUE(seed && first) << bt::formatAll(problems);
+  EXPECT_EQ(gp::Genome(*gp::evolvedPart(*first->mainBody())).text(test_support::library()),
+            gp::unframed(*seed->mainBody())->text(test_support::library()));
+}
+
+TEST(EvolveCommandTest, ExtractErrorsNameTheFileAndLine) {
+  const fs::path dir = freshDir("cli_extract_errors");
+  const fs::path population = dir / "gen-0000.xml";
+  test_support::writeFile(population,
+                          "<population generation=\"0\">\n"
+                          "  <individual index=\"0\" fitness=\"1\" normalised=\"0.5\">\n    <Stop/>\n  </individual>\n"
+                          "  <individual index=\"1\" fitness=\"1\" normalised=\"0.5\">\n    <Itme/>\n  </individual>\n"
+                          "  <individual index=\"2\" fitness=\"1\" normalised=\"0.5\"/>\n"
+                          "</population>\n");
+  Result r = swarmbt("extract " + population.string() + " --index 7");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, population.string() + ":1: /population: no individual with index 7: it holds 3 individuals, "
+                                         "indices 0..2\n");
+  r = swarmbt("extract " + population.string() + " --index 1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(population.string() + ":6: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("Itme"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean Item?"), std::string::npos) << r.err;
+  r = swarmbt("extract " + population.string() + " --index 2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, population.string() + ":8: /population/individual[index=2]: the individual holds no tree\n");
+  r = swarmbt("extract " + (dir / "missing.xml").string() + " --index 0");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err.rfind((dir / "missing.xml").string() + ": ", 0), 0u) << r.err;
+  r = swarmbt("extract " + std::string(SWARMBT_SOURCE_DIR) + "/examples/gp/deliver.xml --index 0");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find(": /evolution: not a population file (population/gen-NNNN.xml) or a state.xml: its root is "
+                       "<evolution>, not <population> or <evolution_state>\n"),
+            std::string::npos)
+      << r.err;
+  r = swarmbt("extract " + population.string() + " --index 0 -o " + population.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("the output"), std::string::npos) << r.err;
+  const fs::path good = dir / "stop.xml";
+  r = swarmbt("extract " + population.string() + " --index 0 -o " + good.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(readFile(good).find("<ReactiveFallback>\n      <Avoidance/>\n      <Stop/>\n    </ReactiveFallback>"),
+            std::string::npos)
+      << readFile(good);
+  // No origin attribute: the comment leaves it out.
+  EXPECT_EQ(readFile(good).find("origin"), std::string::npos) << readFile(good);
 }
 
 }  // namespace
