@@ -1,6 +1,7 @@
 #include "gp/run.h"
 
 #include <algorithm>
+#include <cmath>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -271,7 +272,9 @@ std::string csvRow(const GenerationSummary& s) {
          (s.validation ? fixed(s.validation_fitness, 6) + "," + fixed(s.validation_normalised, 6) + "," +
                              fixed(s.validation_delivered, 3)
                        : std::string(",,")) +
-         "," + std::to_string(s.validation_evaluations);
+         "," + std::to_string(s.validation_evaluations) + "," + fixed(s.fitness_sd, 6) + "," + fixed(s.fitness_min, 6) +
+         "," + fixed(s.fitness_max, 6) + "," + fixed(s.normalised_sd, 6) + "," + fixed(s.normalised_min, 6) + "," +
+         fixed(s.normalised_max, 6);
 }
 
 std::string populationFileName(int generation) {
@@ -323,8 +326,10 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
     const std::string name = e->Name();
     if (name == "row") {
       std::string row = e->GetText() ? e->GetText() : "";
-      // A run made before the columns after seconds existed: they are unknown for its rows.
-      if (std::count(row.begin(), row.end(), ',') == 9) row += ",,,,,";
+      // A run made before the later columns existed (those after seconds, the spread): they are
+      // unknown for its rows.
+      const auto columns = [](const std::string& line) { return std::count(line.begin(), line.end(), ',') + 1; };
+      if (columns(row) < columns(kGenerationsCsvHeader)) row.append(columns(kGenerationsCsvHeader) - columns(row), ',');
       st.csv_rows.push_back(std::move(row));
     } else if (name == "validated" || name == "final_validated") {
       Validated v;
@@ -392,6 +397,28 @@ std::optional<RunState> readRunState(const std::string& dir, const xml::Behaviou
       return bad("a leader of the final choice has no final figures");
   return st;
 }
+
+namespace {
+
+/// The population's spread of fitness and normalised fitness, about the means already in `sum`.
+void spread(const std::vector<Individual>& population, GenerationSummary& sum) {
+  double squares_f = 0, squares_n = 0;
+  sum.fitness_min = sum.fitness_max = population.front().fitness;
+  sum.normalised_min = sum.normalised_max = population.front().normalised;
+  for (const Individual& ind : population) {
+    squares_f += (ind.fitness - sum.mean_fitness) * (ind.fitness - sum.mean_fitness);
+    squares_n += (ind.normalised - sum.mean_normalised) * (ind.normalised - sum.mean_normalised);
+    sum.fitness_min = std::min(sum.fitness_min, ind.fitness);
+    sum.fitness_max = std::max(sum.fitness_max, ind.fitness);
+    sum.normalised_min = std::min(sum.normalised_min, ind.normalised);
+    sum.normalised_max = std::max(sum.normalised_max, ind.normalised);
+  }
+  const double n = static_cast<double>(population.size());
+  sum.fitness_sd = std::sqrt(squares_f / n);
+  sum.normalised_sd = std::sqrt(squares_n / n);
+}
+
+}  // namespace
 
 RunOutcome runEvolution(const RunSettings& s) {
   RunOutcome outcome;
@@ -510,6 +537,7 @@ RunOutcome runEvolution(const RunSettings& s) {
       sum.mean_size /= n;
       sum.best_fitness = population[best].fitness;
       sum.best_normalised = population[best].normalised;
+      spread(population, sum);
       sum.best_size = population[best].size;
       sum.parsimony_c = parsimonyOf(population, config);
       sum.best_delivered = population[best].delivered;

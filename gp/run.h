@@ -32,6 +32,10 @@ struct GenerationSummary {
   double validation_normalised = 0;
   double validation_delivered = 0;
   std::uint64_t validation_evaluations = 0;  ///< validation simulations of the run so far (final ones included)
+  /// The spread of the population: standard deviation (over the N individuals, dividing by N),
+  /// least and greatest of the individuals' mean fitness and mean normalised fitness.
+  double fitness_sd = 0, fitness_min = 0, fitness_max = 0;
+  double normalised_sd = 0, normalised_min = 0, normalised_max = 0;
   // Not in generations.csv: for the progress line.
   bool seeded = false;               ///< a seeded run that validates: the seed's figures below are set
   Validated seed_validation;         ///< the seed tree on the validation seeds
@@ -45,7 +49,7 @@ struct GenerationSummary {
 inline constexpr const char* kGenerationsCsvHeader =
     "generation,best_fitness,best_normalised,mean_fitness,mean_normalised,best_size,mean_size,parsimony_c,"
     "evaluations,seconds,best_delivered,validation_fitness,validation_normalised,validation_delivered,"
-    "validation_evaluations";
+    "validation_evaluations,fitness_sd,fitness_min,fitness_max,normalised_sd,normalised_min,normalised_max";
 /// One data line of generations.csv (without the newline); without validation the three
 /// validation figures are empty.
 std::string csvRow(const GenerationSummary& summary);

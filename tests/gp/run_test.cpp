@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <regex>
 #include <set>
@@ -182,11 +184,31 @@ TEST(RunTest, WritesTheOutputFolder) {
   EXPECT_EQ(lines[0],
             "generation,best_fitness,best_normalised,mean_fitness,mean_normalised,best_size,mean_size,parsimony_c,"
             "evaluations,seconds,best_delivered,validation_fitness,validation_normalised,validation_delivered,"
-            "validation_evaluations");
+            "validation_evaluations,fitness_sd,fitness_min,fitness_max,normalised_sd,normalised_min,normalised_max");
   for (int g = 0; g < 4; ++g) {
     EXPECT_EQ(lines[g + 1], gp::csvRow(seen[g]));
     EXPECT_EQ(seen[g].generation, g);
     EXPECT_GE(seen[g].best_fitness, seen[g].mean_fitness);
+    // The spread is that of the population file's fitness figures.
+    char name[64];
+    std::snprintf(name, sizeof name, "population/gen-%04d.xml", g);
+    const std::string population = readFile(dir / name);
+    std::vector<double> f;
+    const std::regex fitness(" fitness=\"([-0-9.]+)\"");
+    for (std::sregex_iterator it(population.begin(), population.end(), fitness), end;
+         it != end; ++it)
+      f.push_back(std::stod((*it)[1]));
+    ASSERT_EQ(f.size(), static_cast<std::size_t>(smallConfig(4, 2).population));
+    const double n = static_cast<double>(f.size());
+    double mean = 0, squares = 0;
+    for (double v : f) mean += v / n;
+    for (double v : f) squares += (v - mean) * (v - mean);
+    EXPECT_NEAR(seen[g].fitness_sd, std::sqrt(squares / n), 2e-6);
+    EXPECT_NEAR(seen[g].fitness_min, *std::min_element(f.begin(), f.end()), 1e-6);
+    EXPECT_NEAR(seen[g].fitness_max, *std::max_element(f.begin(), f.end()), 1e-6);
+    EXPECT_EQ(seen[g].fitness_max, seen[g].best_fitness);
+    EXPECT_LE(seen[g].normalised_min, seen[g].mean_normalised);
+    EXPECT_GE(seen[g].normalised_max, seen[g].mean_normalised);
   }
   EXPECT_EQ(seen[0].evaluations, 36u);  // 12 individuals x 3 seeds (the first generation has no duplicates)
   EXPECT_LE(seen[3].evaluations, 4u * 36u);

@@ -195,9 +195,11 @@ TEST(ValidatedRun, BestIsTheBestOnTheValidationSeedsAndTheTableSaysSo) {
   const auto lines = csvLines(dir);
   ASSERT_EQ(lines.size(), 6u);
   const auto header = fields(lines[0]);
-  ASSERT_EQ(header.size(), 15u);
+  ASSERT_EQ(header.size(), 21u);
   EXPECT_EQ(header[9], "seconds");
   EXPECT_EQ(header[11], "validation_fitness");
+  EXPECT_EQ(header[15], "fitness_sd");
+  EXPECT_EQ(header[20], "normalised_max");
   const auto last = fields(lines[5]);
   char v[32];
   std::snprintf(v, sizeof v, "%.6f", bestValidation);
@@ -211,7 +213,7 @@ TEST(ValidatedRun, ARunWithoutValidationLeavesTheValidationColumnsEmpty) {
   c.validation_top = c.validation_seeds = 0;
   ASSERT_TRUE(run(dir, c, false).ok);
   const auto last = fields(csvLines(dir)[2]);
-  ASSERT_EQ(last.size(), 15u);
+  ASSERT_EQ(last.size(), 21u);
   EXPECT_EQ(last[11], "");
   EXPECT_EQ(last[12], "");
   EXPECT_EQ(last[13], "");
@@ -270,22 +272,34 @@ TEST(ValidatedRun, TheBudgetStopsTheRunBeforeAGenerationCouldExceedIt) {
 }
 
 TEST(ValidatedRun, ARunMadeBeforeTheNewColumnsResumesWithThemEmpty) {
-  const fs::path dir = freshDir("old_columns");
-  gp::GpConfig c = validatingConfig(2, 1);
-  c.validation_top = c.validation_seeds = 0;
-  ASSERT_TRUE(run(dir, c, false).ok);
-  // Make it look like a run of the earlier format: ten columns in the table and the state.
-  auto cut = [](std::string text) { return std::regex_replace(text, std::regex("(\\.[0-9]{3}),[0-9.]*,,,,[0-9]+"), "$1"); };
-  test_support::writeFile(dir / "state.xml", cut(readFile(dir / "state.xml")));
-  ASSERT_EQ(readFile(dir / "state.xml").find(",,,"), std::string::npos);
-  c.generations = 3;
-  ASSERT_TRUE(run(dir, c, true).ok);
-  const auto lines = csvLines(dir);
-  ASSERT_EQ(lines.size(), 4u);
-  EXPECT_EQ(fields(lines[1]).size(), 15u);
-  EXPECT_EQ(lines[1].substr(lines[1].size() - 5), ",,,,,");
-  EXPECT_EQ(fields(lines[3]).size(), 15u);
-  EXPECT_EQ(lines[3].back(), '0');
+  // The two earlier formats: ten columns (up to seconds), and fifteen (up to validation_evaluations).
+  for (const bool ten : {true, false}) {
+    SCOPED_TRACE(ten ? "ten columns" : "fifteen columns");
+    const fs::path dir = freshDir(ten ? "old_columns10" : "old_columns15");
+    gp::GpConfig c = validatingConfig(2, 1);
+    c.validation_top = c.validation_seeds = 0;
+    ASSERT_TRUE(run(dir, c, false).ok);
+    // Make it look like a run of the earlier format in the table and the state.
+    const std::string spread = "(,[-0-9.]+){6}";
+    auto cut = [&](std::string text) {
+      return ten ? std::regex_replace(text, std::regex("(\\.[0-9]{3}),[0-9.]*,,,,[0-9]+" + spread), "$1")
+                 : std::regex_replace(text, std::regex("(,,,[0-9]+)" + spread), "$1");
+    };
+    test_support::writeFile(dir / "state.xml", cut(readFile(dir / "state.xml")));
+    ASSERT_EQ(readFile(dir / "state.xml").find(ten ? ",,," : "_max"), std::string::npos);
+    c.generations = 3;
+    ASSERT_TRUE(run(dir, c, true).ok);
+    const auto lines = csvLines(dir);
+    ASSERT_EQ(lines.size(), 4u);
+    EXPECT_EQ(fields(lines[1]).size(), 21u);
+    EXPECT_EQ(lines[1].substr(lines[1].size() - 6), ",,,,,,");
+    if (ten) EXPECT_EQ(lines[1].substr(lines[1].size() - 11), ",,,,,,,,,,,");
+    else EXPECT_EQ(fields(lines[1])[14], "0");
+    const auto last = fields(lines[3]);
+    ASSERT_EQ(last.size(), 21u);
+    EXPECT_EQ(last[14], "0");
+    EXPECT_FALSE(last[20].empty());
+  }
 }
 
 std::map<std::string, std::string> contents(const fs::path& dir) { return test_support::runFolderContents(dir); }
