@@ -59,7 +59,7 @@ std::optional<FitnessRun> parseGenerationsCsv(std::string_view text, const std::
   auto report = [&](int line, std::string message) {
     if (diagnostics.size() - errors_before < 20) diagnostics.push_back({file, line, "", std::move(message)});
   };
-  int column_generation = -1, column_best = -1, column_mean = -1;
+  int column_generation = -1, column_best = -1, column_mean = -1, column_validation = -1;
   std::size_t columns = 0;
   bool have_header = false;
   int line_no = 0;
@@ -77,6 +77,7 @@ std::optional<FitnessRun> parseGenerationsCsv(std::string_view text, const std::
         if (fields[i] == "generation") column_generation = static_cast<int>(i);
         if (fields[i] == "best_normalised") column_best = static_cast<int>(i);
         if (fields[i] == "mean_normalised") column_mean = static_cast<int>(i);
+        if (fields[i] == "validation_normalised") column_validation = static_cast<int>(i);
       }
       std::string missing;
       if (column_generation < 0) missing += " generation";
@@ -109,6 +110,13 @@ std::optional<FitnessRun> parseGenerationsCsv(std::string_view text, const std::
       report(line_no, "mean_normalised must be a number within -1e9..1e9, got \"" + bt::quoted(fields[column_mean]) + "\"");
       continue;
     }
+    double validation = std::nan("");
+    if (column_validation >= 0 && !fields[column_validation].empty() &&
+        !parseFitness(fields[column_validation], validation)) {
+      report(line_no, "validation_normalised must be empty or a number within -1e9..1e9, got \"" +
+                          bt::quoted(fields[column_validation]) + "\"");
+      continue;
+    }
     if (!run.generation.empty() && generation <= run.generation.back()) {
       report(line_no, "generations must increase: " + std::to_string(static_cast<long long>(generation)) + " after " +
                           std::to_string(run.generation.back()));
@@ -117,6 +125,7 @@ std::optional<FitnessRun> parseGenerationsCsv(std::string_view text, const std::
     run.generation.push_back(static_cast<int>(generation));
     run.best_normalised.push_back(best);
     run.mean_normalised.push_back(mean);
+    if (column_validation >= 0) run.validation_normalised.push_back(validation);
   }
   if (diagnostics.size() > errors_before) return std::nullopt;
   if (!have_header) {
@@ -168,8 +177,9 @@ PlotFrame plotFrame(const std::vector<FitnessRun>& runs, const PlotOptions& opti
   double g_max = 0, lo = 1e300, hi = -1e300;
   for (const FitnessRun& run : runs) {
     for (const int g : run.generation) g_max = std::max(g_max, static_cast<double>(g));
-    for (const auto* series : {&run.best_normalised, &run.mean_normalised})
+    for (const auto* series : {&run.best_normalised, &run.mean_normalised, &run.validation_normalised})
       for (const double v : *series) {
+        if (std::isnan(v)) continue;
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
@@ -238,7 +248,7 @@ std::string fitnessPlotSvg(const std::vector<FitnessRun>& runs, const PlotOption
   out += "<text x=\"" + px(f.left_px + f.width_px / 2) + "\" y=\"" + px(bottom + 42) +
          "\" font-size=\"13\" text-anchor=\"middle\">generation</text>\n";
   out += "<text transform=\"translate(" + px(f.left_px - 48) + " " + px(f.top_px + f.height_px / 2) +
-         ") rotate(-90)\" font-size=\"13\" text-anchor=\"middle\">normalised fitness</text>\n";
+         ") rotate(-90)\" font-size=\"13\" text-anchor=\"middle\">" + xmlEscape(options.y_label) + "</text>\n";
   // Re-draw the frame over the grid lines.
   out += "<rect x=\"" + px(f.left_px) + "\" y=\"" + px(f.top_px) + "\" width=\"" + px(f.width_px) + "\" height=\"" +
          px(f.height_px) + "\" fill=\"none\" stroke=\"#333333\"/>\n";
@@ -260,6 +270,23 @@ std::string fitnessPlotSvg(const std::vector<FitnessRun>& runs, const PlotOption
       }
       out += "\"/>\n";
     }
+    // The validation figures, one polyline per stretch of generations that have one.
+    std::string points;
+    auto flush = [&] {
+      if (!points.empty())
+        out += "<polyline class=\"validation\" data-run=\"" + xmlEscape(run.name) + "\" stroke=\"" + colour +
+               "\" stroke-dasharray=\"2 3\" points=\"" + points + "\"/>\n";
+      points.clear();
+    };
+    for (std::size_t i = 0; i < run.validation_normalised.size(); ++i) {
+      if (std::isnan(run.validation_normalised[i])) {
+        flush();
+        continue;
+      }
+      if (!points.empty()) points += ' ';
+      points += px(f.xPx(run.generation[i])) + "," + px(f.yPx(run.validation_normalised[i]));
+    }
+    flush();
   }
   out += "</g>\n";
 
@@ -282,6 +309,16 @@ std::string fitnessPlotSvg(const std::vector<FitnessRun>& runs, const PlotOption
   out += "<line x1=\"" + px(lx) + "\" y1=\"" + px(ly) + "\" x2=\"" + px(lx + 28) + "\" y2=\"" + px(ly) +
          "\" stroke=\"#333333\" stroke-width=\"2\" stroke-dasharray=\"6 4\"/><text x=\"" + px(lx + 36) + "\" y=\"" +
          px(ly + 4) + "\">population mean</text>\n";
+  const bool validated = std::any_of(runs.begin(), runs.end(), [](const FitnessRun& r) {
+    return std::any_of(r.validation_normalised.begin(), r.validation_normalised.end(),
+                       [](double v) { return !std::isnan(v); });
+  });
+  if (validated) {
+    ly += 20;
+    out += "<line x1=\"" + px(lx) + "\" y1=\"" + px(ly) + "\" x2=\"" + px(lx + 28) + "\" y2=\"" + px(ly) +
+           "\" stroke=\"#333333\" stroke-width=\"2\" stroke-dasharray=\"2 3\"/><text x=\"" + px(lx + 36) +
+           "\" y=\"" + px(ly + 4) + "\">best.xml, validation seeds</text>\n";
+  }
   out += "</g>\n</svg>\n";
   return out;
 }

@@ -14,11 +14,15 @@ struct FitnessRun {
   std::vector<int> generation;
   std::vector<double> best_normalised;
   std::vector<double> mean_normalised;
+  /// best.xml's normalised fitness on the validation seeds, per generation; NaN where the
+  /// column is empty, and empty when the table has no such column.
+  std::vector<double> validation_normalised;
 };
 
 /// Parses generations.csv text: a header naming the columns (generation, best_normalised and
 /// mean_normalised are needed, in any order, other columns are ignored) and one row per
-/// generation, generations strictly increasing. Problems give diagnostics with `file` and the
+/// generation, generations strictly increasing. A validation_normalised column is read when
+/// there is one (an empty field: no figure for that generation). Problems give diagnostics with `file` and the
 /// line; then nullopt.
 std::optional<FitnessRun> parseGenerationsCsv(std::string_view text, const std::string& file, std::string name,
                                               bt::Diagnostics& diagnostics);
@@ -38,6 +42,7 @@ inline constexpr double kPlotValueLimit = 1e9;
 struct PlotOptions {
   std::optional<double> y_min, y_max;  ///< fixed y range; by default a rounded range around the data
   std::string title = "Normalised fitness per generation";
+  std::string y_label = "normalised fitness";
 };
 
 /// The plotted ranges and the plot area in SVG pixels.
@@ -55,10 +60,12 @@ struct PlotFrame {
 /// hold every plotted value, or the fixed range of `options`.
 PlotFrame plotFrame(const std::vector<FitnessRun>& runs, const PlotOptions& options);
 
-/// The plot as a standalone SVG (thesis Figure 10.1 style): best_normalised solid and
-/// mean_normalised dashed, one colour per run, axes with ticks and labels, a legend. The plot
-/// area is the rect with id "plot-area", carrying the ranges as data-xmin/-xmax/-ymin/-ymax;
-/// each curve is a polyline with class "best" or "mean" and data-run naming the run.
+/// The plot as a standalone SVG (thesis Figure 10.1 style): best_normalised solid,
+/// mean_normalised dashed and validation_normalised (when a run has it) dotted, one colour per
+/// run, axes with ticks and labels, a legend. The plot area is the rect with id "plot-area",
+/// carrying the ranges as data-xmin/-xmax/-ymin/-ymax; each curve is a polyline with class
+/// "best", "mean" or "validation" (one per stretch of generations with a figure) and data-run
+/// naming the run.
 std::string fitnessPlotSvg(const std::vector<FitnessRun>& runs, const PlotOptions& options);
 
 }  // namespace swarmbt::viz

@@ -97,6 +97,44 @@ TEST_F(VizCommands, PlotDrawsEveryRun) {
   EXPECT_EQ(testing::readText(out), fitnessPlotSvg({runs[0]}, fixed));
 }
 
+TEST_F(VizCommands, PlotNamesTheObjectiveOfTheRuns) {
+  const std::string csv = testing::readText(kData + "run_a/generations.csv");
+  for (const char* dir : {"task1", "task2", "thesis"}) testing::writeText(dir_.file(std::string(dir) + "/generations.csv"), csv);
+  for (const char* dir : {"task1", "task2"})
+    testing::writeText(dir_.file(std::string(dir) + "/config.xml"), "<evolution>\n  <objective name=\"task\"/>\n</evolution>\n");
+  testing::writeText(dir_.file("thesis/config.xml"), "<evolution>\n  <objective name=\"thesis\"/>\n</evolution>\n");
+  bt::Diagnostics diagnostics;
+  const FitnessRun run = *readFitnessRun(dir_.file("task1"), diagnostics);
+  FitnessRun run2 = run, run3 = run;
+  run2.name = "task2";
+  run3.name = "thesis";
+  const std::string out = dir_.file("fitness.svg");
+  auto r = runCommand(kExe + " plot " + shellQuote(dir_.file("task1")) + " " + shellQuote(dir_.file("task2")) + " -o " +
+                      shellQuote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  PlotOptions task;
+  task.title = "Task objective per generation";
+  task.y_label = "task objective";
+  EXPECT_EQ(testing::readText(out), fitnessPlotSvg({run, run2}, task));
+  r = runCommand(kExe + " plot " + shellQuote(dir_.file("task1")) + " " + shellQuote(dir_.file("thesis")) + " -o " +
+                 shellQuote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  PlotOptions mixed;
+  mixed.title = "Fitness per generation";
+  mixed.y_label = "normalised fitness or task objective";
+  EXPECT_EQ(testing::readText(out), fitnessPlotSvg({run, run3}, mixed));
+  // A table named on its own, with no config.xml beside it, is the thesis objective's.
+  testing::writeText(dir_.file("lone.csv"), csv);
+  r = runCommand(kExe + " plot " + shellQuote(dir_.file("lone.csv")) + " --title T -o " + shellQuote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(testing::readText(out).find(">normalised fitness</text>"), std::string::npos);
+  testing::writeText(dir_.file("task2/config.xml"), "<evolution>\n  <objective name=\"task\">\n</evolution>\n");
+  r = runCommand(kExe + " plot " + shellQuote(dir_.file("task2")) + " -o " + shellQuote(dir_.file("f2.svg")));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.output, dir_.file("task2") + "/config.xml:2: malformed XML: a closing tag does not match its opening tag\n");
+  EXPECT_FALSE(std::filesystem::exists(dir_.file("f2.svg")));
+}
+
 TEST_F(VizCommands, PlotReportsMissingAndBadRuns) {
   const std::string out = dir_.file("fitness.svg");
   testing::writeText(dir_.file("bad/generations.csv"), "generation,best_normalised,mean_normalised\n0,0.5\n");

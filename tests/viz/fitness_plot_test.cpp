@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -204,6 +205,54 @@ TEST(FitnessPlot, SvgPointsAndAxesMatchTheCsv) {
     EXPECT_TRUE(has(label)) << label;
   EXPECT_FALSE(has("0.65"));
   EXPECT_FALSE(has("0.15"));
+}
+
+TEST(FitnessPlot, DrawsTheValidationFiguresWhereTheTableHasThem) {
+  bt::Diagnostics diagnostics;
+  const auto run = parseGenerationsCsv(
+      "generation,best_normalised,mean_normalised,validation_normalised\n0,0.3,0.2,\n1,0.4,0.25,0.35\n2,0.5,0.3,0.45\n"
+      "3,0.5,0.3,\n4,0.6,0.35,0.9\n",
+      "g.csv", "v", diagnostics);
+  ASSERT_TRUE(run.has_value()) << bt::formatAll(diagnostics);
+  ASSERT_EQ(run->validation_normalised.size(), 5u);
+  EXPECT_TRUE(std::isnan(run->validation_normalised[0]));
+  EXPECT_EQ(run->validation_normalised[1], 0.35);
+  EXPECT_TRUE(std::isnan(run->validation_normalised[3]));
+  const std::string svg = fitnessPlotSvg({*run}, {});
+  tinyxml2::XMLDocument doc;
+  ASSERT_EQ(doc.Parse(svg.c_str()), tinyxml2::XML_SUCCESS) << doc.ErrorStr();
+  std::vector<const tinyxml2::XMLElement*> rects, polylines, texts;
+  collect(doc.RootElement(), "rect", rects);
+  collect(doc.RootElement(), "polyline", polylines);
+  collect(doc.RootElement(), "text", texts);
+  const tinyxml2::XMLElement* area = nullptr;
+  for (auto* r : rects)
+    if (r->Attribute("id", "plot-area")) area = r;
+  ASSERT_NE(area, nullptr);
+  EXPECT_STREQ(area->Attribute("data-ymax"), "0.9");  // the range holds the validation figures
+  std::vector<std::vector<std::pair<double, double>>> stretches;
+  for (auto* p : polylines)
+    if (p->Attribute("class", "validation")) {
+      EXPECT_STREQ(p->Attribute("stroke-dasharray"), "2 3");
+      stretches.push_back(curve(p, area));
+    }
+  // Generations 1-2, then 4 alone: an empty field breaks the line.
+  ASSERT_EQ(stretches.size(), 2u);
+  ASSERT_EQ(stretches[0].size(), 2u);
+  EXPECT_NEAR(stretches[0][0].first, 1, 1e-4);
+  EXPECT_NEAR(stretches[0][0].second, 0.35, 1e-4);
+  EXPECT_NEAR(stretches[0][1].second, 0.45, 1e-4);
+  ASSERT_EQ(stretches[1].size(), 1u);
+  EXPECT_NEAR(stretches[1][0].first, 4, 1e-4);
+  bool legend = false;
+  for (auto* t : texts) legend |= t->GetText() && std::string(t->GetText()) == "best.xml, validation seeds";
+  EXPECT_TRUE(legend);
+  // Without the column (or with it empty throughout) there is no validation curve or legend line.
+  EXPECT_EQ(fitnessPlotSvg(bothRuns(), {}).find("validation"), std::string::npos);
+  EXPECT_FALSE(parseGenerationsCsv("generation,best_normalised,mean_normalised,validation_normalised\n0,0.3,0.2,x\n",
+                                   "g.csv", "v", diagnostics));
+  EXPECT_EQ(diagnostics.back().format(),
+            "g.csv:2: validation_normalised must be empty or a number within -1e9..1e9, got \"x\"");
 }
 
 TEST(FitnessPlot, EscapesRunNamesAndTitle) {
