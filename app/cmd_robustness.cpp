@@ -39,6 +39,7 @@ struct RobustnessOptions {
   unsigned threads = 0;
   bool json = false;
   std::string svg;
+  bool png = false;
   std::vector<std::string> libraries;
 };
 
@@ -207,6 +208,7 @@ int runRobustness(const RobustnessOptions& o, MpiSession* mpi) {
     std::string why;
     if (!bt::writeFileAtomic(o.svg, viz::robustnessPlotSvg(robustnessPlot(table)), &why))
       return fail("cannot write " + o.svg + ": " + why);
+    if (o.png && !writePngBeside(o.svg)) return 1;
   }
   std::cout << (o.json ? bt::jsonText(robustnessJson(table)) + "\n" : robustnessText(table));
   return flushStandardOutput() ? 0 : 1;
@@ -242,7 +244,9 @@ const bool kRegistered = registerCommand(
        sub.add_option("--threads", o->threads, "Threads (default 0: one per hardware thread)")
            ->check(integerIn(0, 1024));
        sub.add_flag("--json", o->json, "Print one JSON document instead of the table");
-       sub.add_option("--svg", o->svg, "Also write a plot of deliveries and normalised fitness against the axis");
+       auto* svg = sub.add_option("--svg", o->svg, "Also write a plot of deliveries and normalised fitness against the axis");
+       sub.add_flag("--png", o->png, "With --svg: also write a PNG beside it (needs rsvg-convert, package librsvg2-bin)")
+           ->needs(svg);
        addLibraryOption(sub, o->libraries);
        sub.footer("Every tree and value runs the same seeds; the other settings of the scenario (also its "
                   "other noise) stay. Results do not depend on --threads.");

@@ -17,6 +17,9 @@ struct RobustnessPoint {
   double value = 0;
   sim::MeanEvaluation mean;
   int all_delivered = 0;  ///< runs that delivered every load
+  /// Standard errors of the means (sample standard deviation / √K): the error bars; NaN for
+  /// K = 1, where the runs give no spread.
+  double delivered_se = 0, normalised_se = 0;
 };
 
 struct RobustnessTree {
@@ -40,11 +43,13 @@ RobustnessPoint robustnessPoint(double value, const std::vector<sim::Evaluation>
 std::string axisLabel(const sim::NoiseAxis& axis);
 
 /// A header line naming the axis, the scenario and the seeds, then one aligned row per tree
-/// and value: tree, value, mean delivered, lifted, normalised, F, runs with all loads delivered.
+/// and value: tree, value, mean delivered and its standard error, lifted, normalised and its
+/// standard error, F, runs with all loads delivered ("-" for a standard error of one run).
 std::string robustnessText(const RobustnessTable& table);
 
 /// {"scenario","axis","unit","runs","seed","trees":[{"file","points":[{"value","delivered",
-/// "lifted","normalised","fitness","all_delivered"}]}]}, the means exact as `simulate --json`.
+/// "delivered_se","lifted","normalised","normalised_se","fitness","all_delivered"}]}]}, the
+/// means exact as `simulate --json`; the standard errors null for one run.
 bt::Json robustnessJson(const RobustnessTable& table);
 
 /// The data of the --svg plot.

@@ -78,14 +78,25 @@ std::string panelSvg(const Panel& p, const RobustnessPlot& plot, bool delivered)
     const RobustnessCurve& curve = plot.curves[c];
     const std::string colour(kPalette[c % kPalette.size()]);
     const std::vector<double>& ys = delivered ? curve.delivered : curve.normalised;
-    std::string points, markers;
+    const std::vector<double>& errors = delivered ? curve.delivered_se : curve.normalised_se;
+    std::string points, markers, bars;
     for (std::size_t i = 0; i < curve.values.size() && i < ys.size(); ++i) {
-      const std::string x = px(p.xPx(curve.values[i])), y = px(p.yPx(ys[i]));
+      const double xv = p.xPx(curve.values[i]);
+      const std::string x = px(xv), y = px(p.yPx(ys[i]));
       points += (i ? " " : "") + x + "," + y;
       markers += "<circle cx=\"" + x + "\" cy=\"" + y + "\" r=\"3.5\"/>";
+      if (i < errors.size() && std::isfinite(errors[i]) && errors[i] > 0) {
+        // A vertical bar from mean - se to mean + se with 4 px caps.
+        const std::string low = px(p.yPx(ys[i] - errors[i])), high = px(p.yPx(ys[i] + errors[i]));
+        bars += (bars.empty() ? "M" : " M") + x + "," + low + "V" + high + "M" + px(xv - 4) + "," + high + "H" +
+                px(xv + 4) + "M" + px(xv - 4) + "," + low + "H" + px(xv + 4);
+      }
     }
     out += "<polyline class=\"curve\" data-tree=\"" + xmlEscape(curve.name) + "\" fill=\"none\" stroke=\"" + colour +
            "\" stroke-width=\"2\" stroke-linejoin=\"round\" points=\"" + points + "\"/>\n";
+    if (!bars.empty())
+      out += "<path class=\"error-bars\" data-tree=\"" + xmlEscape(curve.name) + "\" fill=\"none\" stroke=\"" + colour +
+             "\" stroke-width=\"1.5\" d=\"" + bars + "\"/>\n";
     out += "<g class=\"markers\" fill=\"" + colour + "\" stroke=\"#ffffff\" stroke-width=\"1\">" + markers + "</g>\n";
   }
   out += "</g>\n</g>\n";

@@ -12,6 +12,8 @@ struct RobustnessCurve {
   std::vector<double> values;
   std::vector<double> delivered;   ///< mean loads delivered per run
   std::vector<double> normalised;  ///< mean normalised fitness, in [0, 1]
+  /// The standard errors of the two means (error bars of ±1 of them); NaN (or missing): no bar.
+  std::vector<double> delivered_se, normalised_se;
 };
 
 struct RobustnessPlot {
@@ -26,7 +28,8 @@ struct RobustnessPlot {
 /// largest), with ticks, labels and a legend below. Each panel is a <g> with id
 /// "panel-delivered" or "panel-normalised" holding a rect with class "plot-area" (the ranges
 /// as data-xmin/-xmax/-ymin/-ymax) and, per curve, a polyline with class "curve" and data-tree
-/// naming the tree, and its markers. The same input gives the same bytes.
+/// naming the tree, its error bars (a path with class "error-bars": ±1 standard error at each
+/// value that has one) and its markers. The same input gives the same bytes.
 std::string robustnessPlotSvg(const RobustnessPlot& plot);
 
 }  // namespace swarmbt::viz

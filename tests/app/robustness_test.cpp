@@ -1,6 +1,8 @@
 // `swarmbt robustness` (issue 11, docs/robustness.md): errors, the value-0 rows against
 // `simulate`, the JSON shape, the text table, the SVG plot and thread independence.
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <sys/wait.h>
 #include <tinyxml2.h>
 #include <unistd.h>
@@ -133,6 +135,16 @@ TEST_F(RobustnessCommand, TheRowsOfValueZeroAreSimulatesMeans) {
     int all = 0;
     for (const bt::Json& run : simulated["runs"]) all += run["delivered"] == 3 ? 1 : 0;
     EXPECT_EQ(point["all_delivered"], all) << tree;
+    // The error bars: the standard error of the runs' figures (sample standard deviation / √K).
+    for (const char* key : {"delivered", "normalised"}) {
+      std::vector<double> v;
+      for (const bt::Json& run : simulated["runs"]) v.push_back(run[key].get<double>());
+      const double n = static_cast<double>(v.size());
+      double mean = 0, squares = 0;
+      for (double x : v) mean += x / n;
+      for (double x : v) squares += (x - mean) * (x - mean);
+      EXPECT_NEAR(point[std::string(key) + "_se"].get<double>(), std::sqrt(squares / (n - 1) / n), 1e-12) << tree << key;
+    }
   }
   EXPECT_GT(doc["trees"][0]["points"][0]["delivered"].get<double>(), 0) << "the reference controller delivers";
 }
@@ -154,7 +166,8 @@ TEST_F(RobustnessCommand, JsonHasTheDocumentedShape) {
   ASSERT_EQ(points.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(keys(points[i]),
-              (std::vector<std::string>{"value", "delivered", "lifted", "normalised", "fitness", "all_delivered"}));
+              (std::vector<std::string>{"value", "delivered", "delivered_se", "lifted", "normalised", "normalised_se",
+                                        "fitness", "all_delivered"}));
     EXPECT_EQ(points[i]["value"], 4 * static_cast<int>(i));
     EXPECT_TRUE(points[i]["all_delivered"].is_number_integer());
     EXPECT_GE(points[i]["normalised"].get<double>(), 0);
@@ -172,16 +185,41 @@ TEST_F(RobustnessCommand, TheTableHasOneAlignedRowPerTreeAndValue) {
   ASSERT_EQ(rows.size(), 2u + 6u) << r.out;
   EXPECT_EQ(rows[0], "robustness to range σ (m), scenario thesis: 2 runs per tree and value, seeds 7..8");
   const std::size_t width = kSource.size() + std::string("/examples/controllers/transport.xml").size();
-  EXPECT_EQ(rows[1], "tree" + std::string(width - 4, ' ') + "  range  delivered  lifted  normalised       F  all delivered");  // F: "-2.975"
+  EXPECT_EQ(rows[1], "tree" + std::string(width - 4, ' ') +
+                        "  range  delivered  ± se  lifted  normalised   ± se       F  all delivered");  // F: "-2.975"
   const std::vector<std::string> values = {"0", "0.05", "0.1"};
   for (std::size_t i = 0; i < 6; ++i) {
     const std::string& row = rows[2 + i];
     const std::string tree = i < 3 ? kTransport : kExploration;
     EXPECT_EQ(row.substr(0, tree.size()), tree) << row;
-    EXPECT_EQ(row.size(), rows[1].size()) << row;
+    EXPECT_EQ(row.size(), rows[1].size() - 2) << row;  // the header's two "±" are two bytes each
     EXPECT_EQ(row.substr(width + 2, 5), std::string(5 - values[i % 3].size(), ' ') + values[i % 3]) << row;
     EXPECT_EQ(row.substr(row.size() - 2), "/2") << row;
   }
+}
+
+TEST_F(RobustnessCommand, ErrorBarsNeedTwoRunsAndPngNeedsSvg) {
+  Result r = run({"robustness", kTransport, "--axis", "loss", "--values", "0", "--runs", "1", "--json", "--svg", "one.svg"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const bt::Json point = parse(r.out)["trees"][0]["points"][0];
+  EXPECT_TRUE(point["delivered_se"].is_null());
+  EXPECT_TRUE(point["normalised_se"].is_null());
+  EXPECT_EQ(slurp(work() / "one.svg").find("error-bars"), std::string::npos) << "one run has no spread to draw";
+  r = run({"robustness", kTransport, "--axis", "loss", "--values", "0", "--runs", "1"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string row = lines(r.out).back();
+  EXPECT_NE(row.find("  -  "), std::string::npos) << row;
+  // Eight runs of the reference, which do not all deliver alike (seeds 1-8: 2.88 ± 0.12): bars in both panels.
+  r = run({"robustness", kTransport, "--axis", "loss", "--values", "0", "--runs", "8", "--svg", "three.svg"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = slurp(work() / "three.svg");
+  std::size_t bars = 0;
+  for (std::size_t at = svg.find("class=\"error-bars\""); at != std::string::npos; at = svg.find("class=\"error-bars\"", at + 1))
+    ++bars;
+  EXPECT_EQ(bars, 2u) << svg;
+  r = run({"robustness", kTransport, "--axis", "loss", "--values", "0", "--runs", "1", "--png"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("--png requires --svg"), std::string::npos) << r.err;
 }
 
 // The points of a polyline.
