@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/command.h"
+#include "app/cli_messages.h"
 #include "app/common.h"
 #include "xml/groot_export.h"
 
@@ -46,13 +47,13 @@ const bool kRegistered = registerCommand(
        sub.add_option("-o,--output", o->output, "Output file (default: stdout)");
        sub.add_option("--groot", o->groot, "Groot version: 1 (BehaviorTree.CPP 3, explicit syntax) or 2 "
                                            "(BehaviorTree.CPP 4, compact syntax)")
-           ->check(CLI::IsMember({1, 2}))
+           ->check(quotingValue(CLI::IsMember({1, 2})))
            ->default_val(1);
        auto* behaviours = sub.add_option("--behaviours", o->behaviours,
                                          "Behaviours as one node each (leaf), as one collapsible subtree "
                                          "each with its arguments as SubTree ports (subtree), or "
                                          "expanded into primitive nodes (inline)")
-                              ->check(CLI::IsMember({"leaf", "subtree", "inline"}))
+                              ->check(quotingValue(CLI::IsMember({"leaf", "subtree", "inline"})))
                               ->default_val("leaf");
        sub.add_flag("--palette", o->palette,
                     "Write the palette instead: every custom node and every behaviour, for Groot's "

@@ -2,7 +2,7 @@
 # Tests find fixtures through SWARMBT_SOURCE_DIR (tests/data/, examples/) and the built
 # command-line program through SWARMBT_EXE.
 include(GoogleTest)
-set(SWARMBT_TEST_MODULES bt nodes xml groot sim gp viz app api fuzz CACHE STRING
+set(SWARMBT_TEST_MODULES bt nodes xml groot sim gp viz app api fuzz docs CACHE STRING
     "Test programs to build (a sanitizer build may take only some)")
 set(SWARMBT_TEST_SOURCES "" CACHE STRING
     "A regular expression: build only the test sources whose paths match it (empty: all; the TSan build takes a few)")
@@ -41,4 +41,18 @@ if(TARGET swarmbt_test_api)
   get_property(public_headers GLOBAL PROPERTY SWARMBT_PUBLIC_HEADERS)
   string(JOIN "," public_headers_text ${public_headers})
   target_compile_definitions(swarmbt_test_api PRIVATE SWARMBT_PUBLIC_HEADERS="${public_headers_text}")
+endif()
+
+# tests/fuzz also runs the command-line fuzz target's seeds, through the whole program.
+if(TARGET swarmbt_test_fuzz)
+  target_link_libraries(swarmbt_test_fuzz PRIVATE swarmbt_cli_checks)
+endif()
+
+# tests/docs: every command shown in README.md and docs/*.md runs (docs_commands.py says how).
+if("docs" IN_LIST SWARMBT_TEST_MODULES)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME DocsCommands.EveryShownCommandRuns
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:swarmbt>)
+  set_tests_properties(DocsCommands.EveryShownCommandRuns PROPERTIES TIMEOUT 900)
 endif()

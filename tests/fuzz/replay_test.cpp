@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bt/limits.h"
+#include "fuzz/cli_checks.h"
 #include "fuzz/fuzz_checks.h"
 #include "sim/scenario.h"
 
@@ -45,6 +46,7 @@ TEST(FuzzReplayTest, Scenario) { EXPECT_GE(replay("scenario", fuzz::checkScenari
 TEST(FuzzReplayTest, Config) { EXPECT_GE(replay("config", fuzz::checkConfigInput), 2); }
 TEST(FuzzReplayTest, Trace) { EXPECT_GE(replay("trace", fuzz::checkTraceInput), 2); }
 TEST(FuzzReplayTest, Generator) { EXPECT_GE(replay("generator", fuzz::checkGeneratorInput), 7); }
+TEST(FuzzReplayTest, Cli) { EXPECT_GE(replay("cli", fuzz::checkCliInput), 12); }
 
 TEST(FuzzReplayTest, TheGeneratorTargetMakesScenariosOfEveryPorterCount) {
   // Bytes to a scenario: an arena, then up to four grids or scatters.
