@@ -7,6 +7,7 @@
 #include "bt/file_io.h"
 #include "xml/groot_names.h"
 #include "xml/groot_ports.h"
+#include "xml/reading_options.h"
 
 namespace swarmbt::xml {
 namespace {
@@ -97,7 +98,8 @@ std::pair<tinyxml2::XMLNode*, std::optional<GrootHeader>> findHeader(tinyxml2::X
 }  // namespace
 
 std::optional<TreeDocument> readGrootText(std::string_view text, const std::string& file,
-                                          const BehaviourLibrary& library, bt::Diagnostics& out) {
+                                          const BehaviourLibrary& library, bt::Diagnostics& out,
+                                          const std::string& mainTree) {
   // Before checking: the SubTree ports of the subtree view are no arguments swarmbt knows.
   auto beforeChecking = [&](TreeDocument& d) {
     const std::optional<GrootHeader> header = findHeader(d.dom()).second;
@@ -110,7 +112,7 @@ std::optional<TreeDocument> readGrootText(std::string_view text, const std::stri
           ref->DeleteAttribute("name");
     if (!header || header->behaviours == BehaviourView::Subtree) foldPortedBehaviourTrees(d, library);
   };
-  auto doc = readTreeText(text, file, library, out, beforeChecking);
+  auto doc = readTreeText(text, file, library, out, beforeChecking, mainTree);
   if (!doc) return std::nullopt;
   tinyxml2::XMLDocument& dom = doc->dom();
   XMLElement* root = doc->rootElement();
@@ -140,7 +142,7 @@ std::optional<TreeDocument> readGrootFile(const std::string& path, const Behavio
     out.push_back({path, 0, "", "cannot read the file: " + why});
     return std::nullopt;
   }
-  return readGrootText(*text, path, library, out);
+  return readGrootText(*text, path, library, out, readingOptions().main_tree);
 }
 
 }  // namespace swarmbt::xml

@@ -23,10 +23,11 @@ namespace swarmbt::xml {
 ///   name) and the tree is removed.
 /// So writeCanonical(readGrootText(writeGroot(x))) == writeCanonical(x) in leaf and subtree
 /// view, and == writeCanonical(expandDocument(x)) in inline view. Problems of the input are
-/// reported as readTreeText reports them.
+/// reported as readTreeText reports them; `mainTree` as there.
 std::optional<TreeDocument> readGrootText(std::string_view text, const std::string& file,
-                                          const BehaviourLibrary& library, bt::Diagnostics& out);
-/// The same for a file on disk.
+                                          const BehaviourLibrary& library, bt::Diagnostics& out,
+                                          const std::string& mainTree = {});
+/// The same for a file on disk, its main tree chosen as readTreeFile chooses it (--main-tree).
 std::optional<TreeDocument> readGrootFile(const std::string& path, const BehaviourLibrary& library,
                                           bt::Diagnostics& out);
 

@@ -15,6 +15,7 @@
 #include "xml/builder.h"
 #include "xml/element_path.h"
 #include "xml/inlined_size.h"
+#include "xml/reading_options.h"
 #include "xml/tree_index.h"
 #include "xml/xml_errors.h"
 
@@ -181,7 +182,7 @@ std::optional<TreeDocument> readTreeFile(const std::string& path, const Behaviou
     out.push_back({path, 0, "", "cannot read the file: " + why});
     return std::nullopt;
   }
-  return readTreeText(*text, path, library, out);
+  return readTreeText(*text, path, library, out, {}, readingOptions().main_tree);
 }
 
 std::optional<TreeDocument> readTreeText(std::string_view text, const std::string& file,
@@ -217,7 +218,8 @@ std::optional<std::string> unusedTree(const std::vector<XMLElement*>& trees) {
 
 std::optional<TreeDocument> readTreeText(std::string_view text, const std::string& file,
                                          const BehaviourLibrary& library, bt::Diagnostics& out,
-                                         const std::function<void(TreeDocument&)>& beforeChecking) {
+                                         const std::function<void(TreeDocument&)>& beforeChecking,
+                                         const std::string& mainTree) {
   TreeDocument doc;
   doc.file_ = file;
   if (int line = 0; !prescanProblem(text, line).empty()) {
@@ -321,7 +323,13 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
   if (const char* format = top->Attribute("BTCPP_format");
       format && std::strcmp(format, "3") != 0 && std::strcmp(format, "4") != 0)
     report(*top, "BTCPP_format must be 3 or 4, got \"" + bt::quoted(format) + "\"");
-  if (const char* main = top->Attribute("main_tree_to_execute")) {
+  if (!mainTree.empty()) {
+    doc.main_ = mainTree;
+    if (!ids.count(doc.main_)) {
+      const std::vector<std::string_view> known(ids.begin(), ids.end());
+      report(*top, "--main-tree names no tree of the file: \"" + bt::quoted(doc.main_) + "\"" + didYouMean(doc.main_, known));
+    }
+  } else if (const char* main = top->Attribute("main_tree_to_execute")) {
     doc.main_ = main;
     if (!ids.count(doc.main_)) {
       const std::vector<std::string_view> known(ids.begin(), ids.end());

@@ -50,7 +50,8 @@ class TreeDocument {
 
  private:
   friend std::optional<TreeDocument> readTreeText(std::string_view, const std::string&, const BehaviourLibrary&,
-                                                  bt::Diagnostics&, const std::function<void(TreeDocument&)>&);
+                                                  bt::Diagnostics&, const std::function<void(TreeDocument&)>&,
+                                                  const std::string&);
   std::string file_;
   std::unique_ptr<tinyxml2::XMLDocument> dom_;
   std::string main_;
@@ -62,11 +63,16 @@ std::optional<TreeDocument> readTreeText(std::string_view text, const std::strin
                                          const BehaviourLibrary& library, bt::Diagnostics& out);
 /// The same, calling `beforeChecking` on the document once it is normalised to compact syntax
 /// and before it is checked; it may change the trees (readGrootText turns the SubTree ports of
-/// Groot's view of behaviours back into arguments there).
+/// Groot's view of behaviours back into arguments there). A non-empty `mainTree` is the tree
+/// that runs, over main_tree_to_execute and the rule for files without it (a file without a
+/// tree of that ID is refused).
 std::optional<TreeDocument> readTreeText(std::string_view text, const std::string& file,
                                          const BehaviourLibrary& library, bt::Diagnostics& out,
-                                         const std::function<void(TreeDocument&)>& beforeChecking);
-/// The same for a file on disk (a missing or unreadable file is one diagnostic).
+                                         const std::function<void(TreeDocument&)>& beforeChecking,
+                                         const std::string& mainTree = {});
+/// The same for a file on disk (a missing or unreadable file is one diagnostic), its main tree
+/// chosen by readingOptions().main_tree when that is set (--main-tree; text in memory, such as
+/// the program's own trees, is never affected).
 std::optional<TreeDocument> readTreeFile(const std::string& path, const BehaviourLibrary& library,
                                          bt::Diagnostics& out);
 

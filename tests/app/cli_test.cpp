@@ -472,6 +472,44 @@ TEST_F(CliTest, CompactOfAGroot2SaveWithoutMainTreeFindsTheTopTree) {
                    "  </BehaviorTree>\n</root>\n");
 }
 
+// Issue 30 item 1: --main-tree NAME picks the tree that runs, on every command that reads a
+// tree: a Groot 2 save of two unrelated trees (no main_tree_to_execute, no MainTree) is refused
+// without it and read with it.
+TEST_F(CliTest, MainTreeOptionPicksTheTreeThatRuns) {
+  write("two.xml", "<root BTCPP_format=\"4\">\n"
+                   "  <BehaviorTree ID=\"Wander\">\n    <Action ID=\"Exploration\"/>\n  </BehaviorTree>\n"
+                   "  <BehaviorTree ID=\"Halt\">\n    <Action ID=\"Stop\"/>\n  </BehaviorTree>\n</root>\n");
+  Result r = run({"check", "two.xml"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "two.xml:1: several trees, no main_tree_to_execute, no MainTree and not exactly one tree "
+                   "that no other uses: say which tree runs\n");
+  r = run({"fmt", "two.xml", "--main-tree", "Halt"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "<root BTCPP_format=\"4\" main_tree_to_execute=\"Halt\">\n"
+                   "  <BehaviorTree ID=\"Wander\">\n    <Exploration/>\n  </BehaviorTree>\n"
+                   "  <BehaviorTree ID=\"Halt\">\n    <Stop/>\n  </BehaviorTree>\n</root>\n");
+  // Before the subcommand too, and over a main_tree_to_execute the file has.
+  write("named.xml", r.out);
+  r = run({"--main-tree", "Wander", "check", "named.xml"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "named.xml: ok (1 node, depth 0)\n");
+  r = run({"tick", "named.xml", "--main-tree", "Wander"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"vvote\":[1,0]"), std::string::npos) << r.out;  // Exploration votes to go on
+  r = run({"tick", "named.xml"});
+  EXPECT_NE(r.out.find("\"vvote\":[0,0]"), std::string::npos) << r.out;  // Stop votes to stand still
+  r = run({"simulate", "named.xml", "--main-tree", "Wander", "--runs", "1", "--json"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  r = run({"check", "two.xml", "--main-tree", "Hlat"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.err, "two.xml:1: --main-tree names no tree of the file: \"Hlat\" (did you mean Halt?)\n");
+  // Groot files too (compact), and the program's own trees are not affected (simulate above
+  // ran its exploration tree as always).
+  r = run({"compact", "two.xml", "--main-tree", "Wander"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("main_tree_to_execute=\"Wander\""), std::string::npos) << r.out;
+}
+
 // Issue 30 item 11: one long run shows its progress through simulated time, and the run is the
 // same as without it (the progress is a sink that sees every step and changes nothing).
 TEST_F(CliTest, OneLongRunShowsItsProgressThroughSimulatedTime) {
