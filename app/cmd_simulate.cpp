@@ -17,16 +17,27 @@
 #include "app/run_progress.h"
 #include "app/evaluation_bytes.h"
 #include "app/mpi_farm.h"
+#include "bt/file_io.h"
 #include "bt/json.h"
+#include "bt/limits.h"
 #include "sim/evaluation.h"
 #include "sim/scenario.h"
 #include "sim/trace.h"
+#include "sim/tree_log.h"
+#include "sim/tree_log_groot.h"
+#include "sim/tree_log_json.h"
 #include "viz/replay.h"
 #include "viz/trace.h"
 #include "xml/builder.h"
+#include "xml/tree_outline.h"
 
 namespace swarmbt::app {
 namespace {
+
+/// The tree log's size cap in MB, by default and at most (the most a reader of swarmbt takes,
+/// bt::kMaxInputBytes: the replay page will read these logs).
+constexpr int kTreeLogDefaultMb = 256;
+constexpr int kTreeLogMaxMb = 512;
 
 struct SimulateOptions {
   std::string tree;
@@ -39,6 +50,13 @@ struct SimulateOptions {
   int trace_every = 1;
   std::string replay;
   std::vector<std::string> libraries;
+  // The tree log and the terminal view of the first run (docs/tree-logs.md).
+  std::string tree_log;  // ROBOTS: "all" or "0,4"
+  std::string tree_log_out;
+  std::string tree_log_format = "json";
+  std::string tree_log_behaviours = "leaf";
+  int tree_log_max_mb = kTreeLogDefaultMb;
+  std::optional<std::size_t> tree_print;
 };
 
 constexpr const char* kExplorationTree = R"(<BehaviorTree ID="MainTree"><Exploration/></BehaviorTree>)";
@@ -97,6 +115,7 @@ void printJson(const sim::Scenario& scenario, const std::vector<sim::Evaluation>
 // What the runs need: every rank of an MPI job makes it from the same options.
 struct Setup {
   std::shared_ptr<xml::BehaviourLibrary> library;
+  std::shared_ptr<const xml::TreeDocument> doc;
   sim::Scenario scenario;
   sim::ControllerFactory explore, controller;
   std::vector<std::uint64_t> seeds;
@@ -139,7 +158,7 @@ std::optional<Setup> prepare(const SimulateOptions& o) {
 
   auto seeds = consecutiveSeeds(o.seed.value_or(scenario.seed), o.runs, "simulate");
   if (!seeds) return std::nullopt;
-  return Setup{library, std::move(scenario), explore, controller, std::move(*seeds)};
+  return Setup{library, doc, std::move(scenario), explore, controller, std::move(*seeds)};
 }
 
 // The runs of `seeds`, on this process's threads or, under MPI, over the job's ranks.
@@ -182,10 +201,74 @@ int serveRuns(const SimulateOptions& o, [[maybe_unused]] MpiSession* mpi) {
   return 0;
 }
 
+// The tree log and the terminal view of the first run: the outline of the tree, and the
+// recorder that probes the chosen robots' trees.
+struct TreeLogging {
+  bt::TreeOutline outline;
+  std::unique_ptr<sim::TreeLogRecorder> recorder;
+};
+
+bool treeLoggingWanted(const SimulateOptions& o) { return !o.tree_log.empty() || o.tree_print.has_value(); }
+
+// Checks the options against the run and makes the recorder; false after printing why.
+bool prepareTreeLogging(const SimulateOptions& o, const Setup& s, sim::TraceSink* next, TreeLogging& out) {
+  auto fail = [](const std::string& why) {
+    std::cerr << "swarmbt simulate: " << why << "\n";
+    return false;
+  };
+  const auto format = sim::treeLogFormatFromString(o.tree_log_format);
+  if (!format)
+    return fail("--tree-log-format: \"" + bt::quoted(o.tree_log_format) + "\" is not json, groot1 or groot2");
+  const auto view = xml::behaviourViewFromString(o.tree_log_behaviours);
+  if (!view)
+    return fail("--tree-log-behaviours: \"" + bt::quoted(o.tree_log_behaviours) + "\" is not leaf, subtree or inline");
+  const std::size_t robots = static_cast<std::size_t>(s.scenario.robots);
+  std::vector<std::size_t> logged;
+  if (!o.tree_log.empty()) {
+    std::string why;
+    const auto list = sim::parseRobotList(o.tree_log, robots, &why);
+    if (!list) return fail("--tree-log \"" + bt::quoted(o.tree_log) + "\": " + why);
+    logged = *list;
+    if (*format != sim::TreeLogFormat::Json && logged.size() != 1)
+      return fail("--tree-log-format " + o.tree_log_format +
+                  " holds one robot's tree (Groot replays one tree): give one robot, e.g. --tree-log 0");
+  }
+  if (o.tree_print && *o.tree_print >= robots)
+    return fail("--tree-print " + std::to_string(*o.tree_print) + ": not a robot of the run: it has " +
+                std::to_string(robots) + " robots (0.." + std::to_string(robots - 1) + ")");
+  const xml::OutlineNames names = *format == sim::TreeLogFormat::Groot1   ? xml::OutlineNames::Groot1
+                                  : *format == sim::TreeLogFormat::Groot2 ? xml::OutlineNames::Groot2
+                                                                          : xml::OutlineNames::Swarmbt;
+  bt::Diagnostics problems;
+  auto outline = xml::outlineTree(*s.doc, *s.library, *view, logged.empty() ? xml::OutlineNames::Swarmbt : names, problems);
+  if (!outline) {
+    printDiagnostics(problems);
+    return false;
+  }
+  out.outline = std::move(*outline);
+  std::unique_ptr<sim::TreeLogWriter> writer;
+  if (!logged.empty()) {
+    switch (*format) {
+      case sim::TreeLogFormat::Json: writer = sim::makeJsonTreeLog(out.outline, o.tree_log_behaviours); break;
+      case sim::TreeLogFormat::Groot1: writer = sim::makeGroot1TreeLog(out.outline); break;
+      case sim::TreeLogFormat::Groot2: writer = sim::makeGroot2TreeLog(out.outline); break;
+    }
+  }
+  sim::TreeLogRecorder::Options options;
+  options.logged = std::move(logged);
+  options.printed = o.tree_print;
+  options.print = [](const std::string& line) { std::cerr << line << "\n"; };
+  options.max_bytes = static_cast<std::size_t>(o.tree_log_max_mb) << 20;
+  out.recorder = std::make_unique<sim::TreeLogRecorder>(out.outline, std::move(writer), std::move(options), next);
+  return true;
+}
+
 int runSimulate(const SimulateOptions& o, MpiSession* mpi) {
   std::vector<std::string> inputs = withLibraries(o.tree, o.libraries);
   inputs.push_back(o.scenario);
-  if (outputIsAnInput(o.trace, inputs, "simulate") || outputIsAnInput(o.replay, inputs, "simulate")) return 1;
+  if (outputIsAnInput(o.trace, inputs, "simulate") || outputIsAnInput(o.replay, inputs, "simulate") ||
+      outputIsAnInput(o.tree_log_out, inputs, "simulate"))
+    return 1;
   const auto setup = prepare(o);
   if (!setup) return 1;
   const sim::Scenario& scenario = setup->scenario;
@@ -207,13 +290,20 @@ int runSimulate(const SimulateOptions& o, MpiSession* mpi) {
   // One long run shows its progress through simulated time (a sink that changes nothing).
   const double robotSteps = static_cast<double>(scenario.robots) * (scenario.exploreSteps() + scenario.controlSteps());
   const bool oneLongRun = seeds.size() == 1 && robotSteps >= kLongRunRobotSteps && !mpi;
-  if (!o.trace.empty() || !o.replay.empty() || oneLongRun) {
-    // The first run is traced; the others run as usual (the trace does not change a run).
+  TreeLogging treeLogging;
+  if (!o.trace.empty() || !o.replay.empty() || oneLongRun || treeLoggingWanted(o)) {
+    // The first run is traced and tree-logged; the others run as usual (neither changes a run).
     if (!o.trace.empty() || !o.replay.empty()) trace.emplace(o.trace_every);
     sim::TraceSink* sink = trace ? &*trace : nullptr;
+    sim::ControllerFactory firstController = controller;
+    if (treeLoggingWanted(o)) {
+      if (!prepareTreeLogging(o, *setup, sink, treeLogging)) return 1;
+      sink = treeLogging.recorder.get();
+      firstController = treeLogging.recorder->instrument(controller);
+    }
     std::optional<RunProgress> shown;
     if (oneLongRun) sink = &shown.emplace("simulate", scenario.t_explore_s + scenario.t_sim_s, sink);
-    runs.push_back(sim::evaluate(scenario, explore, controller, seeds[0], sink));
+    runs.push_back(sim::evaluate(scenario, explore, firstController, seeds[0], sink));
     progress(1, seeds.size());
     try {
       const auto rest = runMany(*setup, std::span(seeds).subspan(1), o.threads,
@@ -249,6 +339,19 @@ int runSimulate(const SimulateOptions& o, MpiSession* mpi) {
       return 1;
     }
   }
+  if (!o.tree_log.empty()) {
+    if (treeLogging.recorder->overCap()) {
+      std::cerr << "swarmbt simulate: the tree log grew past its cap of " << o.tree_log_max_mb
+                << " MB (--tree-log-max-mb, at most " << kTreeLogMaxMb
+                << "): log fewer robots or a shorter run; " << o.tree_log_out << " was not written\n";
+      return 1;
+    }
+    std::string why;
+    if (!bt::writeFileAtomic(o.tree_log_out, treeLogging.recorder->bytes(), &why)) {
+      std::cerr << "swarmbt simulate: cannot write " << o.tree_log_out << ": " << why << "\n";
+      return 1;
+    }
+  }
   if (o.json)
     printJson(scenario, runs);
   else
@@ -275,9 +378,36 @@ const bool kRegistered = registerCommand(
        sub.add_option("--trace-every", o->trace_every,
                       "With --trace or --replay: keep every K-th control step (and the last) (default 1)")
            ->check(integerIn(1, 1000000));
+       sub.add_option("--tree-log", o->tree_log,
+                      "ROBOTS: log every node status change of these robots' trees in the first run, with their "
+                      "sensed entries and votes (comma-separated indices, e.g. 0,4, or all; docs/tree-logs.md)");
+       sub.add_option("--tree-log-out", o->tree_log_out, "With --tree-log: the file the tree log is written to");
+       sub.add_option("--tree-log-format", o->tree_log_format,
+                      "With --tree-log: json (swarmbt's JSON Lines, default), groot1 (BehaviorTree.CPP 3's .fbl "
+                      "for Groot 1's Log Replay) or groot2 (BehaviorTree.CPP 4's .btlog for Groot 2); the Groot "
+                      "formats take one robot");
+       sub.add_option("--tree-log-behaviours", o->tree_log_behaviours,
+                      "With --tree-log or --tree-print: the nodes as `swarmbt groot --behaviours` shows them: leaf "
+                      "(default), subtree or inline");
+       sub.add_option("--tree-log-max-mb", o->tree_log_max_mb,
+                      "With --tree-log: the log's size cap in MB (default 256, at most 512); a run whose log grows "
+                      "past it is an error")
+           ->check(integerIn(1, kTreeLogMaxMb));
+       sub.add_option("--tree-print", o->tree_print,
+                      "ROBOT: print the first run's node status changes of this robot's tree on stderr, one per "
+                      "line: t=12.3 robot 4  Porter: RUNNING -> SUCCESS")
+           ->check(integerIn(0, 1000000));
        sub.parse_complete_callback([o] {
          if (o->trace_every != 1 && o->trace.empty() && o->replay.empty())
            throw CLI::ValidationError("--trace-every", "needs --trace or --replay");
+         if (!o->tree_log.empty() && o->tree_log_out.empty())
+           throw CLI::ValidationError("--tree-log", "needs --tree-log-out FILE");
+         if (o->tree_log.empty() && !o->tree_log_out.empty())
+           throw CLI::ValidationError("--tree-log-out", "needs --tree-log ROBOTS");
+         if (o->tree_log.empty() && (o->tree_log_format != "json" || o->tree_log_max_mb != kTreeLogDefaultMb))
+           throw CLI::ValidationError("--tree-log-format/--tree-log-max-mb", "need --tree-log ROBOTS");
+         if (o->tree_log.empty() && !o->tree_print && o->tree_log_behaviours != "leaf")
+           throw CLI::ValidationError("--tree-log-behaviours", "needs --tree-log or --tree-print");
        });
        addLibraryOption(sub, o->libraries);
        sub.footer("Each run: the robots explore for the scenario's exploration time (not scored), then run TREE "

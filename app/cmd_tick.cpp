@@ -7,8 +7,12 @@
 #include "app/number_options.h"
 #include "app/common.h"
 #include "bt/json.h"
+#include "bt/limits.h"
+#include "bt/status_probe.h"
+#include "bt/status_tracker.h"
 #include "nodes/robot_blackboard.h"
 #include "xml/builder.h"
+#include "xml/tree_outline.h"
 #include "xml/values.h"
 
 namespace swarmbt::app {
@@ -20,6 +24,21 @@ struct TickOptions {
   std::uint64_t seed = 1;
   std::vector<std::string> sets;
   std::vector<std::string> libraries;
+  bool tree_print = false;
+};
+
+/// The terminal view of the tree (docs/tree-logs.md): each node status change on stderr, as
+/// "t=3  Porter: RUNNING -> SUCCESS" (t: the tick).
+struct TreePrint {
+  bt::TreeOutline outline;
+  std::unique_ptr<bt::StatusProbe> probe;
+  std::unique_ptr<bt::StatusTracker> tracker;
+
+  void afterTick(int tick) {
+    for (const bt::Transition& t : tracker->update(probe->states()))
+      std::cerr << "t=" << tick << "  " << bt::describe(outline, t) << "\n";
+    probe->clear();
+  }
 };
 
 bt::Json polar(bt::Vec2 v) { return bt::Json::array({bt::jsonNumber(v.length()), bt::jsonNumber(v.angle())}); }
@@ -33,7 +52,7 @@ struct Setting {
 
 std::optional<Setting> parseSetting(const std::string& text, const bt::Blackboard& bb) {
   auto fail = [&](const std::string& why) -> std::optional<Setting> {
-    std::cerr << "swarmbt tick: --set " << text << ": " << why << "\n";
+    std::cerr << "swarmbt tick: --set " << bt::quoted(text) << ": " << why << "\n";
     return std::nullopt;
   };
   const auto eq = text.find('=');
@@ -41,7 +60,7 @@ std::optional<Setting> parseSetting(const std::string& text, const bt::Blackboar
   std::string name = text.substr(0, eq);
   if (name.size() > 2 && name.front() == '{' && name.back() == '}') name = name.substr(1, name.size() - 2);
   const auto entry = bb.find(name);
-  if (!entry) return fail("unknown blackboard entry " + name);
+  if (!entry) return fail("unknown blackboard entry " + bt::quoted(name));
   const bt::EntrySpec& spec = bb.spec(*entry);
   if (spec.resetEachTick) return fail(name + " is reset before every tick and cannot be set");
   if (name == "szero" || name == "vzero") return fail(name + " is a constant and cannot be set");
@@ -70,6 +89,18 @@ int runTick(const TickOptions& o) {
   auto tree = xml::buildTree(*doc, *library, o.seed, problems);
   printDiagnostics(problems);
   if (!tree) return 1;
+  std::optional<TreePrint> print;
+  if (o.tree_print) {
+    auto outline = xml::outlineTree(*doc, *library, xml::BehaviourView::Leaf, xml::OutlineNames::Swarmbt, problems);
+    if (!outline) {
+      printDiagnostics(problems);
+      return 1;
+    }
+    print.emplace();
+    print->outline = std::move(*outline);
+    print->probe = std::make_unique<bt::StatusProbe>(*tree);
+    print->tracker = std::make_unique<bt::StatusTracker>(print->outline);
+  }
   bt::Blackboard& bb = tree->blackboard();
   std::vector<Setting> held;  // read-only entries: set before every tick
   for (const auto& text : o.sets) {
@@ -89,6 +120,7 @@ int runTick(const TickOptions& o) {
         bb.vector(s.entry) = s.vector;
     }
     const bt::Status status = tree->tick();
+    if (print) print->afterTick(t);
     bt::Json line;
     line["tick"] = t;
     line["status"] = std::string(bt::toString(status));
@@ -115,6 +147,9 @@ const bool kRegistered = registerCommand(
            ->expected(1)
            ->allow_extra_args(false)
            ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+       sub.add_flag("--tree-print", o->tree_print,
+                    "Print every node status change on stderr, one per line: t=3  Porter: RUNNING -> SUCCESS "
+                    "(t: the tick; docs/tree-logs.md)");
        addLibraryOption(sub, o->libraries);
        sub.footer("Entries not set hold what a robot sensing nothing reads: vprox=[0,0], vattr=vrecr=vhome=vlift=[1,0], "
                   "sn=sr=sp=sg=0. pvote and vvote are reset to 0 before every tick. Vectors print as [r, theta], "

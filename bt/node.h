@@ -36,6 +36,8 @@ class Node {
   bool running() const { return running_; }
 
   void addChild(Node* child) { children_.push_back(child); }
+  /// Replaces child i (bt/status_probe.h puts a recorder between a node and each child).
+  void setChild(std::size_t i, Node* child) { children_[i] = child; }
   /// Room for n children, so that adding them allocates once.
   void reserveChildren(std::size_t n) { children_.reserve(n); }
   std::span<Node* const> children() const { return children_; }

@@ -75,6 +75,7 @@ class Tree {
   Rng& rng() { return rng_; }
   std::size_t size() const { return made_.size() + adopted_.size(); }
   const Node& root() const { return *root_; }
+  Node& root() { return *root_; }
 
  private:
   std::pmr::monotonic_buffer_resource arena_;  // first: the members after it allocate from it
