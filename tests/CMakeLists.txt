@@ -48,11 +48,14 @@ if(TARGET swarmbt_test_fuzz)
   target_link_libraries(swarmbt_test_fuzz PRIVATE swarmbt_cli_checks)
 endif()
 
-# tests/docs: every command shown in README.md and docs/*.md runs (docs_commands.py says how).
+# tests/docs: every command shown in README.md and docs/*.md runs (docs_commands.py says how),
+# and every link between them resolves (docs_links.py).
 if("docs" IN_LIST SWARMBT_TEST_MODULES)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   add_test(NAME DocsCommands.EveryShownCommandRuns
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands.py ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:swarmbt>)
   set_tests_properties(DocsCommands.EveryShownCommandRuns PROPERTIES TIMEOUT 900)
+  add_test(NAME DocsLinks.EveryLinkResolves
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_links.py ${PROJECT_SOURCE_DIR})
 endif()
